@@ -1,0 +1,62 @@
+cmake_minimum_required(VERSION 3.21)
+project(unicycle_control VERSION 0.1.0
+  DESCRIPTION "DeVon & Bretl (IROS 2007) unicycle controllers, header-only, on Eigen"
+  LANGUAGES CXX)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+option(UNICYCLE_CONTROL_BUILD_TESTS "Build the tests" ${PROJECT_IS_TOP_LEVEL})
+option(UNICYCLE_CONTROL_BUILD_EXAMPLES "Build the examples" ${PROJECT_IS_TOP_LEVEL})
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+
+configure_file(cmake/version.hpp.in
+  ${PROJECT_BINARY_DIR}/include/unicycle_control/version.hpp @ONLY)
+
+add_library(unicycle_control INTERFACE)
+add_library(unicycle_control::unicycle_control ALIAS unicycle_control)
+target_include_directories(unicycle_control INTERFACE
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(unicycle_control INTERFACE Eigen3::Eigen)
+target_compile_features(unicycle_control INTERFACE cxx_std_17)
+
+# Installation: headers, exported target, config and version files.
+set(UNICYCLE_CONTROL_CMAKE_DIR ${CMAKE_INSTALL_DATADIR}/cmake/unicycle_control)
+install(TARGETS unicycle_control EXPORT unicycle_control_targets)
+install(DIRECTORY include/unicycle_control DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES ${PROJECT_BINARY_DIR}/include/unicycle_control/version.hpp
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/unicycle_control)
+install(EXPORT unicycle_control_targets
+  NAMESPACE unicycle_control::
+  DESTINATION ${UNICYCLE_CONTROL_CMAKE_DIR})
+configure_package_config_file(cmake/unicycle_controlConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/unicycle_controlConfig.cmake
+  INSTALL_DESTINATION ${UNICYCLE_CONTROL_CMAKE_DIR})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/unicycle_controlConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
+install(FILES
+  ${PROJECT_BINARY_DIR}/unicycle_controlConfig.cmake
+  ${PROJECT_BINARY_DIR}/unicycle_controlConfigVersion.cmake
+  DESTINATION ${UNICYCLE_CONTROL_CMAKE_DIR})
+install(FILES LICENSE DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/unicycle_control)
+
+if(UNICYCLE_CONTROL_BUILD_TESTS OR UNICYCLE_CONTROL_BUILD_EXAMPLES)
+  # Warnings are errors for the project's own tests and examples only, never for consumers.
+  add_library(unicycle_control_warnings INTERFACE)
+  target_compile_options(unicycle_control_warnings INTERFACE -Wall -Wextra -Wpedantic -Werror
+    # GCC 12 reports Eigen 3.4.0's SSE packet loads on 3-float vectors as out of bounds after
+    # inlining: a known false positive (Sophus #531, gtsam #1978), not a bug of this library.
+    $<$<CXX_COMPILER_ID:GNU>:-Wno-array-bounds>)
+endif()
+
+if(UNICYCLE_CONTROL_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+
+if(UNICYCLE_CONTROL_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,45 @@
+/// @file
+/// @brief Parameter checks shared by the parameter structs' validate() members.
+#pragma once
+
+#include <sstream>
+#include <string>
+
+#include "unicycle_control/detail/numeric.hpp"
+#include "unicycle_control/error.hpp"
+
+namespace unicycle_control::detail {
+
+template <typename Scalar>
+std::string format_value(const Scalar& value) {
+  std::ostringstream out;
+  out.precision(17);
+  out << value;
+  return out.str();
+}
+
+/// @throws InvalidParameter unless @p value is finite and strictly positive.
+template <typename Scalar>
+void require_positive(const char* field, const Scalar& value) {
+  if (!is_finite(value) || !(value > Scalar(0))) {
+    throw InvalidParameter(field, format_value(value), "must be finite and > 0");
+  }
+}
+
+/// @throws InvalidParameter unless @p value is finite and not negative.
+template <typename Scalar>
+void require_non_negative(const char* field, const Scalar& value) {
+  if (!is_finite(value) || value < Scalar(0)) {
+    throw InvalidParameter(field, format_value(value), "must be finite and >= 0");
+  }
+}
+
+/// @throws InvalidParameter unless @p value is finite.
+template <typename Scalar>
+void require_finite(const char* field, const Scalar& value) {
+  if (!is_finite(value)) {
+    throw InvalidParameter(field, format_value(value), "must be finite");
+  }
+}
+
+}  // namespace unicycle_control::detail

@@ -1,0 +1,78 @@
+/// @file
+/// @brief The switched kinematic controller on the robot: pose → (2), (3) → laws (6)/(7) with
+/// the η switch → inverse input transform of (4) → (v, ω).
+#pragma once
+
+#include "unicycle_control/control_output.hpp"
+#include "unicycle_control/detail/power_form_maps.hpp"
+#include "unicycle_control/kinematic_laws.hpp"
+#include "unicycle_control/switched_law.hpp"
+#include "unicycle_control/transforms.hpp"
+
+namespace unicycle_control {
+
+/// @brief Parameters of the switched kinematic controller (gain defaults: Table 1).
+template <typename Scalar>
+struct KinematicControllerParams {
+  KinematicInvariantGains<Scalar> invariant;      ///< law (6)
+  KinematicSingularityGains<Scalar> singularity;  ///< law (7)
+  Scalar eta_bar = Scalar(kDefaultEtaBar);        ///< switching threshold η̄ [-], > 0
+
+  /// @throws InvalidParameter naming the first invalid field.
+  void validate() const {
+    invariant.validate();
+    singularity.validate();
+    detail::require_positive("KinematicControllerParams::eta_bar", eta_bar);
+  }
+};
+
+/// @brief Switched kinematic controller stabilising the kinematic unicycle (1a) at the origin.
+template <typename Scalar>
+class KinematicController {
+ public:
+  using State = Pose<Scalar>;
+  using Input = Velocity<Scalar>;
+  using Params = KinematicControllerParams<Scalar>;
+  using Switched = SwitchedLaw<KinematicInvariantLaw<Scalar>, KinematicSingularityLaw<Scalar>>;
+
+  /// @throws InvalidParameter if @p params is invalid.
+  explicit KinematicController(const Params& params = {})
+      : params_((params.validate(), params)),
+        law_(KinematicInvariantLaw<Scalar>(params.invariant),
+             KinematicSingularityLaw<Scalar>(params.singularity), params.eta_bar) {}
+
+  /// @brief The active law and its (v, ω) at @p pose.
+  ControlOutput<Input> compute(const State& pose) const noexcept {
+    const PowerForm<Scalar> z = to_power_form(pose);
+    const IntegratorState<Scalar> x = detail::integrator_from_power_form(z);
+    const Law law = law_.select(x);
+    return {detail::velocity_from_integrator_input(z, law_.evaluate(law, x)), law};
+  }
+
+  /// @brief (v, ω) of the given @p law at @p pose (for holding a law over an integration step).
+  Input command(const State& pose, Law law) const noexcept {
+    const PowerForm<Scalar> z = to_power_form(pose);
+    return detail::velocity_from_integrator_input(
+        z, law_.evaluate(law, detail::integrator_from_power_form(z)));
+  }
+
+  /// @brief The law the η rule selects at @p pose.
+  Law select_law(const State& pose) const noexcept { return law_.select(to_integrator(pose)); }
+
+  /// @brief The switched command compute(pose).input.
+  Input operator()(const State& pose) const noexcept { return compute(pose).input; }
+
+  const Params& params() const noexcept { return params_; }
+  const Switched& switched_law() const noexcept { return law_; }
+
+ private:
+  Params params_;
+  Switched law_;
+};
+
+using KinematicControllerParamsd = KinematicControllerParams<double>;
+using KinematicControllerParamsf = KinematicControllerParams<float>;
+using KinematicControllerd = KinematicController<double>;
+using KinematicControllerf = KinematicController<float>;
+
+}  // namespace unicycle_control

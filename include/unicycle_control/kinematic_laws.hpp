@@ -1,0 +1,105 @@
+/// @file
+/// @brief The kinematic control laws on the nonholonomic integrator (4): the invariant-manifold
+/// law (6) and the singularity law (7).
+#pragma once
+
+#include "unicycle_control/detail/numeric.hpp"
+#include "unicycle_control/detail/validation.hpp"
+#include "unicycle_control/state.hpp"
+#include "unicycle_control/table1.hpp"
+
+namespace unicycle_control {
+
+/// @brief Gains of the kinematic invariant-manifold law (6) (defaults: Table 1).
+///
+/// Prop. 3.2 needs k2 > k1 for |η| < η̄ to be invariant; that is reported by
+/// violated_conditions(), not enforced here.
+template <typename Scalar>
+struct KinematicInvariantGains {
+  Scalar k1 = Scalar(table1::kKinematicK1);  ///< k1 [1/s], > 0: decay rate of r = √(x1² + x2²)
+  Scalar k2 = Scalar(table1::kKinematicK2);  ///< k2 [1/s], > 0: decay rate of x3
+
+  /// @throws InvalidParameter if a gain is non-finite or not positive.
+  void validate() const {
+    detail::require_positive("KinematicInvariantGains::k1", k1);
+    detail::require_positive("KinematicInvariantGains::k2", k2);
+  }
+};
+
+/// @brief Gains of the kinematic singularity law (7) (defaults: Table 1).
+template <typename Scalar>
+struct KinematicSingularityGains {
+  Scalar ks = Scalar(table1::kKinematicKs);  ///< ks [1/s], > 0: growth rate of x1, x2
+  Scalar kp = Scalar(table1::kKinematicKp);  ///< kp [x-units/s], > 0: constant push off D∞
+
+  /// @throws InvalidParameter if a gain is non-finite or not positive.
+  void validate() const {
+    detail::require_positive("KinematicSingularityGains::ks", ks);
+    detail::require_positive("KinematicSingularityGains::kp", kp);
+  }
+};
+
+/// @brief Invariant-manifold law (6): u1 = −k1 x1 + k2 (x3 / r²) x2, u2 = −k1 x2 − k2 (x3 / r²) x1.
+///
+/// Closed loop with (4): ẋ3 = −k2 x3, ṙ = −k1 r, η̇ = −(k2 − k1) η,
+/// V = ½|x|² has V̇ = −k1 r² − k2 x3² (Prop. 3.1).
+/// The law is undefined on D∞; there it returns −k1 (x1, x2) (the singular term dropped), and
+/// for |η| beyond 1/ε the term saturates, so the output is finite for every finite input.
+template <typename Scalar>
+class KinematicInvariantLaw {
+ public:
+  using State = IntegratorState<Scalar>;
+  using Input = IntegratorInput<Scalar>;
+  using Gains = KinematicInvariantGains<Scalar>;
+
+  /// @throws InvalidParameter if @p gains is invalid.
+  explicit KinematicInvariantLaw(const Gains& gains = {}) : gains_(gains) { gains_.validate(); }
+
+  /// @param x (x1, x2, x3)
+  /// @return (u1, u2)
+  Input operator()(const State& x) const noexcept {
+    const detail::SingularTerm<Scalar> s = detail::singular_term(x[0], x[1], x[2]);
+    const Scalar c = gains_.k2 * s.eta;  // k2 x3 / r
+    return Input(-gains_.k1 * x[0] + c * s.e2, -gains_.k1 * x[1] - c * s.e1);
+  }
+
+  const Gains& gains() const noexcept { return gains_; }
+
+ private:
+  Gains gains_;
+};
+
+/// @brief Singularity law (7): u1 = ks x1 + kp, u2 = ks x2 + kp; drives r up exponentially
+/// (ẋ3 = kp (x1 − x2)), out of D_η̄.
+template <typename Scalar>
+class KinematicSingularityLaw {
+ public:
+  using State = IntegratorState<Scalar>;
+  using Input = IntegratorInput<Scalar>;
+  using Gains = KinematicSingularityGains<Scalar>;
+
+  /// @throws InvalidParameter if @p gains is invalid.
+  explicit KinematicSingularityLaw(const Gains& gains = {}) : gains_(gains) { gains_.validate(); }
+
+  /// @param x (x1, x2, x3)
+  /// @return (u1, u2)
+  Input operator()(const State& x) const noexcept {
+    return Input(gains_.ks * x[0] + gains_.kp, gains_.ks * x[1] + gains_.kp);
+  }
+
+  const Gains& gains() const noexcept { return gains_; }
+
+ private:
+  Gains gains_;
+};
+
+using KinematicInvariantGainsd = KinematicInvariantGains<double>;
+using KinematicInvariantGainsf = KinematicInvariantGains<float>;
+using KinematicSingularityGainsd = KinematicSingularityGains<double>;
+using KinematicSingularityGainsf = KinematicSingularityGains<float>;
+using KinematicInvariantLawd = KinematicInvariantLaw<double>;
+using KinematicInvariantLawf = KinematicInvariantLaw<float>;
+using KinematicSingularityLawd = KinematicSingularityLaw<double>;
+using KinematicSingularityLawf = KinematicSingularityLaw<float>;
+
+}  // namespace unicycle_control

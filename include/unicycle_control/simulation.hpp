@@ -1,0 +1,121 @@
+/// @file
+/// @brief Closed-loop simulation: a robot-level controller on a model, stepped by RK4, with the
+/// trajectory (time, state, input, active law) recorded.
+#pragma once
+
+#include <cmath>
+#include <type_traits>
+#include <vector>
+
+#include "unicycle_control/control_output.hpp"
+#include "unicycle_control/detail/validation.hpp"
+#include "unicycle_control/rk4.hpp"
+#include "unicycle_control/state.hpp"
+
+namespace unicycle_control {
+
+/// @brief Step size and length of a simulated run.
+template <typename Scalar>
+struct SimulationOptions {
+  Scalar dt = Scalar(1e-3);      ///< integration step [s], > 0
+  Scalar duration = Scalar(20);  ///< simulated time [s], > 0
+
+  /// @throws InvalidParameter if dt or duration is non-finite or not positive.
+  void validate() const {
+    detail::require_positive("SimulationOptions::dt", dt);
+    detail::require_positive("SimulationOptions::duration", duration);
+  }
+};
+
+/// @brief One recorded instant: the state and the command applied from it.
+template <typename State, typename Input>
+struct Sample {
+  typename State::Scalar t;  ///< time [s]
+  State state;               ///< model state at t
+  Input input;               ///< command at t (held law, evaluated at the step's start)
+  Law law;                   ///< law active over the step starting at t
+};
+
+/// @brief A recorded closed-loop run.
+template <typename State, typename Input>
+struct Trajectory {
+  using Scalar = typename State::Scalar;
+  std::vector<Sample<State, Input>> samples;  ///< in time order, samples.front().t = 0
+
+  /// @brief The number of changes of the active law over the run.
+  int switch_count() const noexcept {
+    int count = 0;
+    for (std::size_t i = 1; i < samples.size(); ++i) {
+      count += samples[i].law != samples[i - 1].law ? 1 : 0;
+    }
+    return count;
+  }
+
+  /// @brief The times [s] of the samples at which a new law became active.
+  std::vector<Scalar> switch_times() const {
+    std::vector<Scalar> times;
+    for (std::size_t i = 1; i < samples.size(); ++i) {
+      if (samples[i].law != samples[i - 1].law) times.push_back(samples[i].t);
+    }
+    return times;
+  }
+};
+
+/// @brief The result of one closed-loop step.
+template <typename State, typename Input>
+struct StepResult {
+  State next;                   ///< state at t + dt
+  ControlOutput<Input> output;  ///< law selected at t and its command at t
+};
+
+/// @brief One closed-loop RK4 step: the η rule picks the law at the step's start, and that law
+/// (evaluated continuously at each RK4 stage) is held for the step.
+///
+/// Holding the discrete mode over a step keeps the right-hand side smooth within it, so the
+/// step stays fourth-order away from switches. Allocates nothing.
+/// @param model provides `derivative(state, input)`
+/// @param controller provides `compute(state)` and `command(state, law)`
+template <typename Model, typename Controller>
+StepResult<typename Model::State, typename Model::Input> closed_loop_step(
+    const Model& model, const Controller& controller, const typename Model::State& state,
+    const typename Model::State::Scalar& t, const typename Model::State::Scalar& dt) {
+  using State = typename Model::State;
+  static_assert(std::is_same_v<State, typename Controller::State>,
+                "closed_loop_step: the controller must act on the model's state type");
+  static_assert(std::is_same_v<typename Model::Input, typename Controller::Input>,
+                "closed_loop_step: the controller must command the model's input type");
+  const ControlOutput<typename Model::Input> output = controller.compute(state);
+  const auto rhs = [&](const typename State::Scalar& /*t*/, const State& s) -> State {
+    return model.derivative(s, controller.command(s, output.law));
+  };
+  const State k1 = model.derivative(state, output.input);
+  return {rk4_step(rhs, t, state, dt, k1), output};
+}
+
+/// @brief Simulates @p controller on @p model from @p initial for options.duration seconds.
+/// @return samples at t = 0, dt, ..., n dt with n = round(duration / dt)
+/// @throws InvalidParameter if @p options is invalid.
+template <typename Model, typename Controller>
+Trajectory<typename Model::State, typename Model::Input> simulate(
+    const Model& model, const Controller& controller, const typename Model::State& initial,
+    const SimulationOptions<typename Model::State::Scalar>& options) {
+  using std::round;
+  using State = typename Model::State;
+  using Scalar = typename State::Scalar;
+  options.validate();
+  const auto steps = static_cast<long>(round(options.duration / options.dt));
+  Trajectory<State, typename Model::Input> trajectory;
+  trajectory.samples.reserve(static_cast<std::size_t>(steps) + 1);
+  State state = initial;
+  for (long k = 0; k < steps; ++k) {
+    const Scalar t = Scalar(k) * options.dt;  // no accumulated rounding in t
+    const auto step = closed_loop_step(model, controller, state, t, options.dt);
+    trajectory.samples.push_back({t, state, step.output.input, step.output.law});
+    state = step.next;
+  }
+  const ControlOutput<typename Model::Input> last = controller.compute(state);
+  trajectory.samples.push_back({Scalar(steps) * options.dt, state, last.input, last.law});
+  return trajectory;
+}
+
+}  // namespace unicycle_control

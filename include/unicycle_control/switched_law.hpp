@@ -1,0 +1,59 @@
+/// @file
+/// @brief The η switch: an invariant-manifold law on |η| < η̄, a singularity law on |η| ≥ η̄.
+#pragma once
+
+#include <type_traits>
+
+#include "unicycle_control/detail/validation.hpp"
+#include "unicycle_control/singularity_measure.hpp"
+#include "unicycle_control/state.hpp"
+
+namespace unicycle_control {
+
+/// @brief Default switching threshold η̄. The paper gives none (equations.md, note 1); README's
+/// η̄ sweep is the evidence for this choice.
+inline constexpr double kDefaultEtaBar = 3.0;
+
+/// @brief Combines an invariant-manifold law and a singularity law with the paper's memoryless
+/// switch on η (Props. 3.2, 3.3, 3.5). Works on the integrator (4) or double integrator (5).
+template <typename InvariantLaw, typename SingularityLaw>
+class SwitchedLaw {
+ public:
+  using State = typename InvariantLaw::State;
+  using Input = typename InvariantLaw::Input;
+  using Scalar = typename State::Scalar;
+  static_assert(std::is_same_v<State, typename SingularityLaw::State>,
+                "SwitchedLaw: both laws must act on the same state type");
+  static_assert(std::is_same_v<Input, typename SingularityLaw::Input>,
+                "SwitchedLaw: both laws must return the same input type");
+
+  /// @param eta_bar the threshold η̄ [-], > 0
+  /// @throws InvalidParameter if @p eta_bar is non-finite or not positive.
+  SwitchedLaw(const InvariantLaw& invariant, const SingularityLaw& singularity,
+              const Scalar& eta_bar)
+      : invariant_(invariant), singularity_(singularity), eta_bar_(eta_bar) {
+    detail::require_positive("SwitchedLaw::eta_bar", eta_bar_);
+  }
+
+  /// @brief The law the paper's rule selects at @p x (see select_law()).
+  Law select(const State& x) const noexcept { return select_law(x, eta_bar_); }
+
+  /// @brief The output of the given @p law at @p x.
+  Input evaluate(Law law, const State& x) const noexcept {
+    return law == Law::kInvariant ? invariant_(x) : singularity_(x);
+  }
+
+  /// @brief The switched control: evaluate(select(x), x).
+  Input operator()(const State& x) const noexcept { return evaluate(select(x), x); }
+
+  const InvariantLaw& invariant() const noexcept { return invariant_; }
+  const SingularityLaw& singularity() const noexcept { return singularity_; }
+  Scalar eta_bar() const noexcept { return eta_bar_; }
+
+ private:
+  InvariantLaw invariant_;
+  SingularityLaw singularity_;
+  Scalar eta_bar_;
+};
+
+}  // namespace unicycle_control

@@ -1,0 +1,56 @@
+find_package(Catch2 2.13 REQUIRED)
+include(Catch)
+
+# The Catch2 main in its own object library: compiled once, linked into every test binary.
+add_library(unicycle_control_catch_main OBJECT main.cpp)
+target_link_libraries(unicycle_control_catch_main PUBLIC Catch2::Catch2)
+
+add_executable(unicycle_control_tests
+  test_models.cpp
+  test_transforms.cpp
+  test_laws.cpp
+  test_rk4.cpp
+  test_closed_loop.cpp
+  test_validation.cpp
+  test_instantiation.cpp)
+target_link_libraries(unicycle_control_tests PRIVATE
+  unicycle_control::unicycle_control unicycle_control_catch_main unicycle_control_warnings)
+catch_discover_tests(unicycle_control_tests EXTRA_ARGS --warn NoTests)
+
+# Counting malloc needs a binary of its own (it replaces malloc) and no sanitizer.
+add_executable(unicycle_control_allocation_tests test_allocation.cpp)
+target_link_libraries(unicycle_control_allocation_tests PRIVATE
+  unicycle_control::unicycle_control unicycle_control_catch_main unicycle_control_warnings)
+catch_discover_tests(unicycle_control_allocation_tests EXTRA_ARGS --warn NoTests)
+
+# Every public header compiles on its own.
+file(GLOB_RECURSE public_headers RELATIVE ${PROJECT_SOURCE_DIR}/include
+  CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/include/unicycle_control/*.hpp)
+set(header_sources "")
+foreach(header IN LISTS public_headers)
+  string(MAKE_C_IDENTIFIER ${header} name)
+  set(source ${CMAKE_CURRENT_BINARY_DIR}/headers/${name}.cpp)
+  file(CONFIGURE OUTPUT ${source} CONTENT "#include <${header}>\n#include <${header}>\n")
+  list(APPEND header_sources ${source})
+endforeach()
+add_library(unicycle_control_header_check OBJECT ${header_sources})
+target_link_libraries(unicycle_control_header_check PRIVATE
+  unicycle_control::unicycle_control unicycle_control_warnings)
+add_test(NAME headers_compile_alone
+  COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target unicycle_control_header_check)
+
+# Install into a staging prefix, then build and run a consumer that uses find_package.
+set(staging ${CMAKE_CURRENT_BINARY_DIR}/staging)
+add_test(NAME install_to_staging
+  COMMAND ${CMAKE_COMMAND} --install ${PROJECT_BINARY_DIR} --prefix ${staging})
+set_tests_properties(install_to_staging PROPERTIES FIXTURES_SETUP staged_install)
+add_test(NAME consumer_find_package
+  COMMAND ${CMAKE_CTEST_COMMAND}
+    --build-and-test ${CMAKE_CURRENT_SOURCE_DIR}/consumer ${CMAKE_CURRENT_BINARY_DIR}/consumer
+    --build-generator ${CMAKE_GENERATOR}
+    --build-options -DCMAKE_PREFIX_PATH=${staging} -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}
+      -DCMAKE_BUILD_TYPE=Release
+    --test-command consumer)
+set_tests_properties(consumer_find_package PROPERTIES
+  FIXTURES_REQUIRED staged_install
+  PASS_REGULAR_EXPRESSION "unicycle_control 0\\.1\\.0: parked with 1 switch")

@@ -1,0 +1,91 @@
+// No heap allocation on the control and step path: malloc itself is counted (Eigen calls
+// std::malloc directly, so replacing operator new would miss it). Built as its own executable,
+// never under a sanitizer or valgrind, which replace malloc themselves.
+#include <catch2/catch.hpp>
+#include <cstddef>
+#include <cstdlib>
+
+#include "unicycle_control/unicycle_control.hpp"
+
+extern "C" {
+void* __libc_malloc(std::size_t);
+void* __libc_calloc(std::size_t, std::size_t);
+void* __libc_realloc(void*, std::size_t);
+void __libc_free(void*);
+}
+
+namespace {
+bool g_counting = false;
+long g_allocations = 0;
+}  // namespace
+
+extern "C" {
+void* malloc(std::size_t size) {
+  if (g_counting) ++g_allocations;
+  return __libc_malloc(size);
+}
+void* calloc(std::size_t n, std::size_t size) {
+  if (g_counting) ++g_allocations;
+  return __libc_calloc(n, size);
+}
+void* realloc(void* p, std::size_t size) {
+  if (g_counting) ++g_allocations;
+  return __libc_realloc(p, size);
+}
+void free(void* p) { __libc_free(p); }
+}
+
+namespace {
+
+template <typename F>
+long allocations_during(F&& body) {
+  g_allocations = 0;
+  g_counting = true;
+  body();
+  g_counting = false;
+  return g_allocations;
+}
+
+void* volatile g_escape = nullptr;
+
+}  // namespace
+
+using namespace unicycle_control;
+
+TEST_CASE("the allocation counter sees malloc and operator new", "[allocation]") {
+  // Positive controls: the pointers escape through a volatile, so they cannot be elided.
+  CHECK(allocations_during([] { g_escape = std::malloc(64); }) == 1);
+  std::free(g_escape);
+  CHECK(allocations_during([] {
+          Eigen::VectorXd v(100);
+          g_escape = v.data();
+        }) == 1);
+}
+
+TEMPLATE_TEST_CASE("control and RK4 step paths allocate nothing", "[allocation]", float, double) {
+  using S = TestType;
+  const DynamicModel<S> model;
+  const DynamicController<S> dynamic;
+  VelocityTrackingParams<S> tracking;
+  tracking.limits = WrenchLimits<S>{};
+  const TrackedKinematicController<S> tracked(tracking);
+  const KinematicController<S> kinematic;
+  DynamicState<S> a, b;
+  a << S(0), S(2), S(0), S(0), S(0);
+  b = a;
+  Pose<S> pose(S(0), S(2), S(0));
+  const S dt = S(1e-3);
+  S checksum = S(0);
+  const long count = allocations_during([&] {
+    for (int k = 0; k < 100000; ++k) {
+      const S t = S(k) * dt;
+      a = closed_loop_step(model, dynamic, a, t, dt).next;
+      b = closed_loop_step(model, tracked, b, t, dt).next;
+      pose = closed_loop_step(KinematicModel<S>{}, kinematic, pose, t, dt).next;
+      checksum += dynamic(a).sum() + tracked(b).sum() + kinematic(pose).sum();
+    }
+  });
+  CHECK(count == 0);
+  CHECK(std::isfinite(checksum));
+  CHECK(a.norm() < S(0.1));  // the loop really ran: 100 s of parking
+}

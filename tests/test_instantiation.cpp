@@ -1,0 +1,37 @@
+// Explicit instantiation of every class template for float and double, so that every member
+// compiles (members of class templates are otherwise only compiled when used).
+#include "unicycle_control/unicycle_control.hpp"
+
+namespace unicycle_control {
+
+#define UNICYCLE_CONTROL_INSTANTIATE(S)                                             \
+  template struct DynamicModelParams<S>;                                            \
+  template class DynamicModel<S>;                                                   \
+  template class KinematicModel<S>;                                                 \
+  template struct KinematicInvariantGains<S>;                                       \
+  template struct KinematicSingularityGains<S>;                                     \
+  template class KinematicInvariantLaw<S>;                                          \
+  template class KinematicSingularityLaw<S>;                                        \
+  template struct DynamicInvariantGains<S>;                                         \
+  template struct DynamicSingularityGains<S>;                                       \
+  template class DynamicInvariantLaw<S>;                                            \
+  template class DynamicSingularityLaw<S>;                                          \
+  template class SwitchedLaw<KinematicInvariantLaw<S>, KinematicSingularityLaw<S>>; \
+  template class SwitchedLaw<DynamicInvariantLaw<S>, DynamicSingularityLaw<S>>;     \
+  template struct KinematicControllerParams<S>;                                     \
+  template class KinematicController<S>;                                            \
+  template struct DynamicControllerParams<S>;                                       \
+  template class DynamicController<S>;                                              \
+  template struct WrenchLimits<S>;                                                  \
+  template struct VelocityTrackingParams<S>;                                        \
+  template class TrackedKinematicController<S>;                                     \
+  template struct SimulationOptions<S>;                                             \
+  template struct Trajectory<DynamicState<S>, Wrench<S>>;                           \
+  template struct Trajectory<Pose<S>, Velocity<S>>;
+
+UNICYCLE_CONTROL_INSTANTIATE(float)
+UNICYCLE_CONTROL_INSTANTIATE(double)
+
+#undef UNICYCLE_CONTROL_INSTANTIATE
+
+}  // namespace unicycle_control

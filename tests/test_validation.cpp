@@ -1,0 +1,189 @@
+// Parameter validation: every field x {NaN, +Inf, -Inf, 0, negative} throws InvalidParameter
+// naming the field and the value; Table 1 is accepted; sufficient conditions are reported.
+#include <catch2/catch.hpp>
+#include <functional>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "unicycle_control/dynamic_controller.hpp"
+#include "unicycle_control/dynamic_model.hpp"
+#include "unicycle_control/kinematic_controller.hpp"
+#include "unicycle_control/simulation.hpp"
+#include "unicycle_control/sufficient_conditions.hpp"
+#include "unicycle_control/velocity_tracking.hpp"
+
+using namespace unicycle_control;
+
+namespace {
+
+template <typename S>
+struct Field {
+  std::string name;                       // as it must appear in the message
+  std::function<void(S)> construct_with;  // builds the owning object with the field set
+};
+
+template <typename S>
+std::vector<Field<S>> all_fields() {
+  std::vector<Field<S>> fields;
+  const auto kin = [](auto setter) {
+    return [setter](S value) {
+      KinematicControllerParams<S> p;
+      setter(p, value);
+      KinematicController<S> c(p);
+    };
+  };
+  const auto dyn = [](auto setter) {
+    return [setter](S value) {
+      DynamicControllerParams<S> p;
+      setter(p, value);
+      DynamicController<S> c(p);
+    };
+  };
+  const auto tracked = [](auto setter) {
+    return [setter](S value) {
+      VelocityTrackingParams<S> p;
+      p.limits = WrenchLimits<S>{};
+      setter(p, value);
+      TrackedKinematicController<S> c(p);
+    };
+  };
+  using KP = KinematicControllerParams<S>;
+  using DP = DynamicControllerParams<S>;
+  using TP = VelocityTrackingParams<S>;
+  fields.push_back({"KinematicInvariantGains::k1", kin([](KP& p, S v) { p.invariant.k1 = v; })});
+  fields.push_back({"KinematicInvariantGains::k2", kin([](KP& p, S v) { p.invariant.k2 = v; })});
+  fields.push_back(
+      {"KinematicSingularityGains::ks", kin([](KP& p, S v) { p.singularity.ks = v; })});
+  fields.push_back(
+      {"KinematicSingularityGains::kp", kin([](KP& p, S v) { p.singularity.kp = v; })});
+  fields.push_back({"KinematicControllerParams::eta_bar", kin([](KP& p, S v) { p.eta_bar = v; })});
+  fields.push_back({"DynamicInvariantGains::k1", dyn([](DP& p, S v) { p.invariant.k1 = v; })});
+  fields.push_back({"DynamicInvariantGains::k2", dyn([](DP& p, S v) { p.invariant.k2 = v; })});
+  fields.push_back({"DynamicInvariantGains::k3", dyn([](DP& p, S v) { p.invariant.k3 = v; })});
+  fields.push_back(
+      {"DynamicSingularityGains::ks1", dyn([](DP& p, S v) { p.singularity.ks1 = v; })});
+  fields.push_back(
+      {"DynamicSingularityGains::ks2", dyn([](DP& p, S v) { p.singularity.ks2 = v; })});
+  fields.push_back({"DynamicSingularityGains::kd", dyn([](DP& p, S v) { p.singularity.kd = v; })});
+  fields.push_back({"DynamicControllerParams::eta_bar", dyn([](DP& p, S v) { p.eta_bar = v; })});
+  fields.push_back({"DynamicModelParams::mass", dyn([](DP& p, S v) { p.model.mass = v; })});
+  fields.push_back({"DynamicModelParams::inertia", dyn([](DP& p, S v) { p.model.inertia = v; })});
+  fields.push_back({"DynamicModelParams::mass", [](S v) {
+                      DynamicModelParams<S> p;
+                      p.mass = v;
+                      DynamicModel<S> m(p);
+                    }});
+  fields.push_back({"DynamicModelParams::inertia", [](S v) {
+                      DynamicModelParams<S> p;
+                      p.inertia = v;
+                      DynamicModel<S> m(p);
+                    }});
+  fields.push_back(
+      {"VelocityTrackingParams::force_gain", tracked([](TP& p, S v) { p.force_gain = v; })});
+  fields.push_back(
+      {"VelocityTrackingParams::torque_gain", tracked([](TP& p, S v) { p.torque_gain = v; })});
+  fields.push_back(
+      {"WrenchLimits::max_force", tracked([](TP& p, S v) { p.limits->max_force = v; })});
+  fields.push_back(
+      {"WrenchLimits::max_torque", tracked([](TP& p, S v) { p.limits->max_torque = v; })});
+  fields.push_back({"SimulationOptions::dt", [](S v) {
+                      SimulationOptions<S> o;
+                      o.dt = v;
+                      o.validate();
+                    }});
+  fields.push_back({"SimulationOptions::duration", [](S v) {
+                      SimulationOptions<S> o;
+                      o.duration = v;
+                      o.validate();
+                    }});
+  return fields;
+}
+
+}  // namespace
+
+TEMPLATE_TEST_CASE("every parameter rejects non-finite zero and negative values", "[validation]",
+                   float, double) {
+  using S = TestType;
+  const std::vector<std::pair<S, std::string>> bad = {{std::numeric_limits<S>::quiet_NaN(), "nan"},
+                                                      {std::numeric_limits<S>::infinity(), "inf"},
+                                                      {-std::numeric_limits<S>::infinity(), "-inf"},
+                                                      {S(0), "= 0 "},
+                                                      {S(-0.0), "= -0 "},
+                                                      {S(-2.5), "-2.5"}};
+  const auto fields = all_fields<S>();
+  CHECK(fields.size() == 22);
+  for (const auto& field : fields) {
+    for (const auto& [value, text] : bad) {
+      INFO(field.name << " = " << text);
+      bool threw = false;
+      try {
+        field.construct_with(value);
+      } catch (const InvalidParameter& e) {
+        threw = true;
+        const std::string what = e.what();
+        CHECK(what.find(field.name) != std::string::npos);
+        CHECK(what.find(text) != std::string::npos);
+        CHECK(e.field() == field.name);
+      }
+      CHECK(threw);
+    }
+    // The smallest positive value is valid for every field.
+    CHECK_NOTHROW(field.construct_with(std::numeric_limits<S>::denorm_min()));
+  }
+}
+
+TEST_CASE("InvalidParameter is an invalid_argument", "[validation]") {
+  KinematicControllerParamsd p;
+  p.invariant.k1 = -1;
+  CHECK_THROWS_AS(KinematicControllerd(p), std::invalid_argument);
+  CHECK_THROWS_WITH(KinematicControllerd(p),
+                    "unicycle_control: KinematicInvariantGains::k1 = -1 is invalid (must be finite "
+                    "and > 0)");
+}
+
+TEST_CASE("Table 1 is accepted and its violated sufficient conditions reported", "[validation]") {
+  const KinematicControllerParamsd kin;
+  const DynamicControllerParamsd dyn;
+  CHECK_NOTHROW(KinematicControllerd(kin));
+  CHECK_NOTHROW(DynamicControllerd(dyn));
+  // Kinematic: k2 = 0.9 > k1 = 0.6 holds.
+  CHECK(violated_conditions(kin).empty());
+  // Dynamic: k2^2/4 = 0.140625 < k1 = k3 = 0.25 and ks2^2/4 = 0.04 < ks1 = 0.3 (equations.md 2).
+  const std::vector<SufficientCondition> expected = {
+      SufficientCondition::kDynamicK1BelowQuarterK2Sq,
+      SufficientCondition::kDynamicK3BelowQuarterK2Sq,
+      SufficientCondition::kDynamicKs1BelowQuarterKs2Sq};
+  CHECK(violated_conditions(dyn) == expected);
+  CHECK(std::string(to_string(expected[0])) == "k2^2/4 > k1 (Prop. 3.4)");
+}
+
+TEST_CASE("gains meeting every condition report none and the k2 gt k1 boundary counts",
+          "[validation]") {
+  DynamicControllerParamsd dyn;
+  dyn.invariant = {1.0, 3.0, 1.0};     // 9/4 > 1
+  dyn.singularity = {0.03, 0.4, 0.5};  // 0.04 > 0.03
+  CHECK(violated_conditions(dyn).empty());
+  KinematicControllerParamsd kin;
+  kin.invariant.k2 = kin.invariant.k1;  // k2 = k1: Prop. 3.2 needs strict
+  CHECK(violated_conditions(kin) ==
+        std::vector<SufficientCondition>{SufficientCondition::kKinematicK2GreaterThanK1});
+}
+
+TEST_CASE("Table 1 values are reachable by name and are the defaults", "[validation]") {
+  CHECK(table1::kMass == 10.0);
+  CHECK(table1::kInertia == 15.0);
+  const KinematicControllerParamsd kin;
+  CHECK(kin.invariant.k1 == 0.6);
+  CHECK(kin.invariant.k2 == 0.9);
+  CHECK(kin.singularity.ks == 2.0);
+  CHECK(kin.singularity.kp == 0.9);
+  const DynamicControllerParamsd dyn;
+  CHECK(dyn.invariant.k1 == 0.25);
+  CHECK(dyn.invariant.k2 == 0.75);
+  CHECK(dyn.invariant.k3 == 0.25);
+  CHECK(dyn.singularity.ks1 == 0.3);
+  CHECK(dyn.singularity.ks2 == 0.4);
+  CHECK(dyn.singularity.kd == 0.5);
+  CHECK(VelocityTrackingParamsd{}.force_gain == 200.0);
+}
