@@ -1,0 +1,3 @@
+add_executable(parallel_parking parallel_parking.cpp)
+target_link_libraries(parallel_parking PRIVATE
+  unicycle_control::unicycle_control unicycle_control_warnings)

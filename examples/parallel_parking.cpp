@@ -1,0 +1,282 @@
+// The paper's Section IV experiment: parallel parking from rest at (0, 2, 0) to the origin with
+// Table 1's parameters, by the kinematic controller with velocity tracking (unconstrained and
+// force/torque-limited) and by the dynamic controller, all on the dynamic model (1).
+//
+//   parallel_parking [--controller kinematic|constrained|dynamic|all] [--eta-bar E] [--dt S]
+//                    [--duration S] [--start x,y,theta] [--force-limit N] [--torque-limit NM]
+//                    [--csv FILE] [--sweep E1,E2,...]
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "unicycle_control/unicycle_control.hpp"
+
+namespace uc = unicycle_control;
+
+namespace {
+
+using Run = uc::Trajectory<uc::DynamicStated, uc::Wrenchd>;
+
+enum class Kind { kKinematic, kConstrained, kDynamic };
+
+const char* name(Kind kind) {
+  switch (kind) {
+    case Kind::kKinematic:
+      return "kinematic";
+    case Kind::kConstrained:
+      return "constrained";
+    case Kind::kDynamic:
+      return "dynamic";
+  }
+  return "?";
+}
+
+struct Options {
+  std::vector<Kind> kinds = {Kind::kKinematic, Kind::kConstrained, Kind::kDynamic};
+  double eta_bar = uc::kDefaultEtaBar;
+  double dt = 1e-3;
+  double duration = 20.0;
+  uc::Posed start{0.0, 2.0, 0.0};
+  uc::WrenchLimitsd limits;  // the constrained run's |F|, |N| bounds
+  std::string csv;
+  std::vector<double> sweep;
+};
+
+constexpr const char* kUsage = R"(usage: parallel_parking [options]
+
+Runs the parallel-parking experiment of DeVon & Bretl (IROS 2007), Section IV, on the dynamic
+unicycle model with Table 1's parameters, and prints a summary per controller.
+
+options:
+  --controller C     kinematic | constrained | dynamic | all            (default: all)
+  --eta-bar E        switching threshold eta_bar > 0                    (default: 3)
+  --dt S             RK4 step [s] > 0                                   (default: 0.001)
+  --duration S       simulated time [s] > 0                             (default: 20)
+  --start x,y,theta  initial pose [m, m, rad], at rest                  (default: 0,2,0)
+  --force-limit N    |F| bound of the constrained run [N] > 0           (default: 50)
+  --torque-limit NM  |N| bound of the constrained run [N m] > 0         (default: 50)
+  --csv FILE         write one row per step and controller to FILE
+  --sweep E1,E2,...  instead of one run, tabulate every controller for each eta_bar
+  --help             print this help
+
+Settling time: the last time the distance to the goal exceeds 2 % of the initial distance
+(reported as "never" if the run ends outside that band).
+)";
+
+[[noreturn]] void fail(const std::string& message) {
+  std::cerr << "parallel_parking: " << message << "\n(run with --help for usage)\n";
+  std::exit(2);
+}
+
+double parse_number(const std::string& flag, const std::string& text) {
+  errno = 0;
+  char* end = nullptr;
+  const double value = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE ||
+      !std::isfinite(value)) {
+    fail(flag + ": '" + text + "' is not a finite number");
+  }
+  return value;
+}
+
+double parse_positive(const std::string& flag, const std::string& text) {
+  const double value = parse_number(flag, text);
+  if (!(value > 0)) fail(flag + ": must be > 0, got " + text);
+  return value;
+}
+
+std::vector<double> parse_list(const std::string& flag, const std::string& text) {
+  std::vector<double> values;
+  std::size_t begin = 0;
+  while (true) {
+    const std::size_t comma = text.find(',', begin);
+    values.push_back(parse_number(flag, text.substr(begin, comma - begin)));
+    if (comma == std::string::npos) break;
+    begin = comma + 1;
+  }
+  return values;
+}
+
+Options parse(int argc, char** argv) {
+  Options options;
+  for (int i = 1; i < argc; ++i) {
+    const std::string flag = argv[i];
+    if (flag == "--help" || flag == "-h") {
+      std::cout << kUsage;
+      std::exit(0);
+    }
+    if (i + 1 >= argc)
+      fail(flag == "" ? "empty argument" : "unknown flag or missing value: " + flag);
+    const std::string value = argv[++i];
+    if (flag == "--controller") {
+      if (value == "kinematic") {
+        options.kinds = {Kind::kKinematic};
+      } else if (value == "constrained") {
+        options.kinds = {Kind::kConstrained};
+      } else if (value == "dynamic") {
+        options.kinds = {Kind::kDynamic};
+      } else if (value != "all") {
+        fail("--controller: expected kinematic, constrained, dynamic or all, got '" + value + "'");
+      }
+    } else if (flag == "--eta-bar") {
+      options.eta_bar = parse_positive(flag, value);
+    } else if (flag == "--dt") {
+      options.dt = parse_positive(flag, value);
+    } else if (flag == "--duration") {
+      options.duration = parse_positive(flag, value);
+    } else if (flag == "--start") {
+      const std::vector<double> pose = parse_list(flag, value);
+      if (pose.size() != 3) fail("--start: expected x,y,theta, got '" + value + "'");
+      options.start = uc::Posed(pose[0], pose[1], pose[2]);
+    } else if (flag == "--force-limit") {
+      options.limits.max_force = parse_positive(flag, value);
+    } else if (flag == "--torque-limit") {
+      options.limits.max_torque = parse_positive(flag, value);
+    } else if (flag == "--csv") {
+      options.csv = value;
+    } else if (flag == "--sweep") {
+      options.sweep = parse_list(flag, value);
+      for (double e : options.sweep) {
+        if (!(e > 0)) fail("--sweep: every eta_bar must be > 0");
+      }
+    } else {
+      fail("unknown flag: " + flag);
+    }
+  }
+  if (options.duration < options.dt) fail("--duration must be at least --dt");
+  return options;
+}
+
+Run simulate(Kind kind, const Options& options, double eta_bar) {
+  uc::DynamicStated start;
+  start << options.start, 0.0, 0.0;
+  const uc::DynamicModeld model;  // Table 1: m = 10 kg, I = 15 kg m^2
+  const uc::SimulationOptions<double> sim{options.dt, options.duration};
+  if (kind == Kind::kDynamic) {
+    uc::DynamicControllerParamsd params;
+    params.eta_bar = eta_bar;
+    return uc::simulate(model, uc::DynamicControllerd(params), start, sim);
+  }
+  uc::VelocityTrackingParamsd params;  // gain 200 N s/m and 200 N m s/rad, unscaled
+  params.controller.eta_bar = eta_bar;
+  if (kind == Kind::kConstrained) params.limits = options.limits;
+  return uc::simulate(model, uc::TrackedKinematicControllerd(params), start, sim);
+}
+
+struct Summary {
+  int switches = 0;
+  std::vector<double> switch_times;
+  std::optional<double> settling_time;  // empty: never settled
+  double peak_force = 0;
+  double peak_torque = 0;
+  double final_distance = 0;
+  double final_heading = 0;  // |theta| wrapped into [0, pi]
+};
+
+Summary summarise(const Run& run) {
+  Summary s;
+  s.switches = run.switch_count();
+  s.switch_times = run.switch_times();
+  const double initial = run.samples.front().state.head<2>().norm();
+  const double band = 0.02 * initial;
+  double last_outside = -1;
+  for (const auto& sample : run.samples) {
+    s.peak_force = std::max(s.peak_force, std::abs(sample.input[uc::input_index::kLinear]));
+    s.peak_torque = std::max(s.peak_torque, std::abs(sample.input[uc::input_index::kAngular]));
+    if (sample.state.head<2>().norm() > band) last_outside = sample.t;
+  }
+  const auto& last = run.samples.back();
+  s.final_distance = last.state.head<2>().norm();
+  s.final_heading = std::abs(std::remainder(last.state[uc::state_index::kTheta], 2 * M_PI));
+  if (last_outside < last.t) s.settling_time = std::max(0.0, last_outside);
+  return s;
+}
+
+std::string format_times(const std::vector<double>& times) {
+  std::string text;
+  char buffer[32];
+  for (std::size_t i = 0; i < times.size() && i < 6; ++i) {
+    std::snprintf(buffer, sizeof buffer, "%s%.3f", i ? " " : "", times[i]);
+    text += buffer;
+  }
+  if (times.size() > 6) text += " ...";
+  return text.empty() ? "-" : text;
+}
+
+std::string format_settling(const std::optional<double>& t) {
+  if (!t) return "never";
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.2f", *t);
+  return buffer;
+}
+
+void write_csv(const std::string& path, const std::vector<std::pair<Kind, Run>>& runs) {
+  std::ofstream out(path);
+  if (!out) fail("--csv: cannot open '" + path + "' for writing");
+  out << "controller,t,x,y,theta,v,omega,F,N,mode,x1,x2,x3,eta\n";
+  out.precision(10);
+  for (const auto& [kind, run] : runs) {
+    for (const auto& s : run.samples) {
+      const uc::DoubleIntegratorStated rho = uc::to_double_integrator(s.state);
+      out << name(kind) << ',' << s.t << ',' << s.state[0] << ',' << s.state[1] << ',' << s.state[2]
+          << ',' << s.state[3] << ',' << s.state[4] << ',' << s.input[0] << ',' << s.input[1] << ','
+          << static_cast<int>(s.law) << ',' << rho[0] << ',' << rho[1] << ',' << rho[2] << ','
+          << uc::singularity_measure(rho) << '\n';
+    }
+  }
+  if (!out) fail("--csv: writing '" + path + "' failed");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const Options options = parse(argc, argv);
+  try {
+    options.limits.validate();
+    if (!options.sweep.empty()) {
+      std::printf("%-8s %-12s %8s %-28s %9s %9s %9s %10s\n", "eta_bar", "controller", "switches",
+                  "switch times [s]", "settle[s]", "peak|F|", "peak|N|", "final[m]");
+      for (double eta_bar : options.sweep) {
+        for (Kind kind : options.kinds) {
+          const Summary s = summarise(simulate(kind, options, eta_bar));
+          std::printf("%-8g %-12s %8d %-28s %9s %9.1f %9.1f %10.2e\n", eta_bar, name(kind),
+                      s.switches, format_times(s.switch_times).c_str(),
+                      format_settling(s.settling_time).c_str(), s.peak_force, s.peak_torque,
+                      s.final_distance);
+        }
+      }
+      return 0;
+    }
+    std::printf("parallel parking from (%g, %g, %g) at rest, eta_bar = %g, dt = %g s, %g s\n",
+                options.start[0], options.start[1], options.start[2], options.eta_bar, options.dt,
+                options.duration);
+    std::vector<std::pair<Kind, Run>> runs;
+    for (Kind kind : options.kinds) {
+      runs.emplace_back(kind, simulate(kind, options, options.eta_bar));
+      const Summary s = summarise(runs.back().second);
+      std::printf("\n%s%s\n", name(kind),
+                  kind == Kind::kConstrained ? " (kinematic, |F| and |N| limited)" : "");
+      std::printf("  switches          %d at t = %s s\n", s.switches,
+                  format_times(s.switch_times).c_str());
+      std::printf("  settling time     %s (2 %% band)\n",
+                  s.settling_time ? (format_settling(s.settling_time) + " s").c_str()
+                                  : "never within the run");
+      std::printf("  peak |F|, |N|     %.1f N, %.1f N m\n", s.peak_force, s.peak_torque);
+      std::printf("  final error       %.2e m, %.2e rad\n", s.final_distance, s.final_heading);
+    }
+    if (!options.csv.empty()) {
+      write_csv(options.csv, runs);
+      std::printf("\nwrote %s\n", options.csv.c_str());
+    }
+  } catch (const uc::InvalidParameter& e) {
+    fail(e.what());
+  }
+  return 0;
+}
