@@ -42,9 +42,11 @@ struct Options {
   std::vector<Kind> kinds = {Kind::kKinematic, Kind::kConstrained, Kind::kDynamic};
   double eta_bar = uc::kDefaultEtaBar;
   double dt = 1e-3;
-  double duration = 20.0;
+  double duration = 30.0;
   uc::Posed start{0.0, 2.0, 0.0};
-  uc::WrenchLimitsd limits;  // the constrained run's |F|, |N| bounds
+  uc::WrenchLimitsd limits;      // the constrained run's |F|, |N| bounds
+  bool scaled_tracking = false;  // F = m K (v_ref - v), N = I K (w_ref - w) instead of F = K (...)
+  double settle_band = 0.02;     // settling band, fraction of the initial distance
   std::string csv;
   std::vector<double> sweep;
 };
@@ -58,16 +60,19 @@ options:
   --controller C     kinematic | constrained | dynamic | all            (default: all)
   --eta-bar E        switching threshold eta_bar > 0                    (default: 3)
   --dt S             RK4 step [s] > 0                                   (default: 0.001)
-  --duration S       simulated time [s] > 0                             (default: 20)
+  --duration S       simulated time [s] > 0                             (default: 30)
   --start x,y,theta  initial pose [m, m, rad], at rest                  (default: 0,2,0)
   --force-limit N    |F| bound of the constrained run [N] > 0           (default: 50)
   --torque-limit NM  |N| bound of the constrained run [N m] > 0         (default: 50)
+  --tracking T       unscaled: F = 200 (v_ref - v), N = 200 (w_ref - w)  (default)
+                     scaled:   F = 200 m (v_ref - v), N = 200 I (w_ref - w)
+  --settle-band B    settling band as a fraction of the initial distance (default: 0.02)
   --csv FILE         write one row per step and controller to FILE
   --sweep E1,E2,...  instead of one run, tabulate every controller for each eta_bar
   --help             print this help
 
-Settling time: the last time the distance to the goal exceeds 2 % of the initial distance
-(reported as "never" if the run ends outside that band).
+Settling time: the last time the distance to the goal exceeds the settling band (2 % of the
+initial distance by default); "never" if the run ends outside the band.
 )";
 
 [[noreturn]] void fail(const std::string& message) {
@@ -139,6 +144,13 @@ Options parse(int argc, char** argv) {
       options.limits.max_force = parse_positive(flag, value);
     } else if (flag == "--torque-limit") {
       options.limits.max_torque = parse_positive(flag, value);
+    } else if (flag == "--tracking") {
+      if (value != "scaled" && value != "unscaled") {
+        fail("--tracking: expected scaled or unscaled, got '" + value + "'");
+      }
+      options.scaled_tracking = value == "scaled";
+    } else if (flag == "--settle-band") {
+      options.settle_band = parse_positive(flag, value);
     } else if (flag == "--csv") {
       options.csv = value;
     } else if (flag == "--sweep") {
@@ -166,6 +178,10 @@ Run simulate(Kind kind, const Options& options, double eta_bar) {
   }
   uc::VelocityTrackingParamsd params;  // gain 200 N s/m and 200 N m s/rad, unscaled
   params.controller.eta_bar = eta_bar;
+  if (options.scaled_tracking) {
+    params.force_gain = uc::table1::kVelocityFeedbackGain * model.params().mass;
+    params.torque_gain = uc::table1::kVelocityFeedbackGain * model.params().inertia;
+  }
   if (kind == Kind::kConstrained) params.limits = options.limits;
   return uc::simulate(model, uc::TrackedKinematicControllerd(params), start, sim);
 }
@@ -180,12 +196,12 @@ struct Summary {
   double final_heading = 0;  // |theta| wrapped into [0, pi]
 };
 
-Summary summarise(const Run& run) {
+Summary summarise(const Run& run, double settle_band) {
   Summary s;
   s.switches = run.switch_count();
   s.switch_times = run.switch_times();
   const double initial = run.samples.front().state.head<2>().norm();
-  const double band = 0.02 * initial;
+  const double band = settle_band * initial;
   double last_outside = -1;
   for (const auto& sample : run.samples) {
     s.peak_force = std::max(s.peak_force, std::abs(sample.input[uc::input_index::kLinear]));
@@ -245,7 +261,7 @@ int main(int argc, char** argv) {
                   "switch times [s]", "settle[s]", "peak|F|", "peak|N|", "final[m]");
       for (double eta_bar : options.sweep) {
         for (Kind kind : options.kinds) {
-          const Summary s = summarise(simulate(kind, options, eta_bar));
+          const Summary s = summarise(simulate(kind, options, eta_bar), options.settle_band);
           std::printf("%-8g %-12s %8d %-28s %9s %9.1f %9.1f %10.2e\n", eta_bar, name(kind),
                       s.switches, format_times(s.switch_times).c_str(),
                       format_settling(s.settling_time).c_str(), s.peak_force, s.peak_torque,
@@ -260,14 +276,15 @@ int main(int argc, char** argv) {
     std::vector<std::pair<Kind, Run>> runs;
     for (Kind kind : options.kinds) {
       runs.emplace_back(kind, simulate(kind, options, options.eta_bar));
-      const Summary s = summarise(runs.back().second);
+      const Summary s = summarise(runs.back().second, options.settle_band);
       std::printf("\n%s%s\n", name(kind),
                   kind == Kind::kConstrained ? " (kinematic, |F| and |N| limited)" : "");
       std::printf("  switches          %d at t = %s s\n", s.switches,
                   format_times(s.switch_times).c_str());
-      std::printf("  settling time     %s (2 %% band)\n",
+      std::printf("  settling time     %s (%g %% band)\n",
                   s.settling_time ? (format_settling(s.settling_time) + " s").c_str()
-                                  : "never within the run");
+                                  : "never within the run",
+                  100 * options.settle_band);
       std::printf("  peak |F|, |N|     %.1f N, %.1f N m\n", s.peak_force, s.peak_torque);
       std::printf("  final error       %.2e m, %.2e rad\n", s.final_distance, s.final_heading);
     }

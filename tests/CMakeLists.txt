@@ -54,3 +54,25 @@ add_test(NAME consumer_find_package
 set_tests_properties(consumer_find_package PROPERTIES
   FIXTURES_REQUIRED staged_install
   PASS_REGULAR_EXPRESSION "unicycle_control 0\\.1\\.0: parked with 1 switch")
+
+# The parallel-parking example, run as a user would, and its figures.
+if(UNICYCLE_CONTROL_BUILD_EXAMPLES)
+  find_package(Python3 COMPONENTS Interpreter)
+  if(Python3_FOUND)
+    add_test(NAME parallel_parking_example
+      COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_parallel_parking.py
+        $<TARGET_FILE:parallel_parking> ${CMAKE_CURRENT_BINARY_DIR}/parallel_parking)
+    set_tests_properties(parallel_parking_example PROPERTIES
+      FIXTURES_SETUP parking_csv PASS_REGULAR_EXPRESSION "all parallel_parking checks passed")
+  endif()
+  # The figures need Debian's python3-matplotlib (README's quick start installs it).
+  find_program(UNICYCLE_CONTROL_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+  if(UNICYCLE_CONTROL_SYSTEM_PYTHON)
+    add_test(NAME parallel_parking_figures
+      COMMAND ${UNICYCLE_CONTROL_SYSTEM_PYTHON} ${PROJECT_SOURCE_DIR}/examples/plot_parallel_parking.py
+        ${CMAKE_CURRENT_BINARY_DIR}/parallel_parking/parking.csv
+        ${CMAKE_CURRENT_BINARY_DIR}/parallel_parking/figures)
+    set_tests_properties(parallel_parking_figures PROPERTIES
+      FIXTURES_REQUIRED parking_csv PASS_REGULAR_EXPRESSION "wrote 5 figures")
+  endif()
+endif()
