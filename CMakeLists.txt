@@ -44,6 +44,11 @@ install(FILES
 install(FILES LICENSE DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/unicycle_control)
 
 if(UNICYCLE_CONTROL_BUILD_TESTS OR UNICYCLE_CONTROL_BUILD_EXAMPLES)
+  # Our own binaries compile as ISO C++17 (-std=c++17, not the compiler's gnu++ default), so
+  # clang-tidy and every compiler see the same language.
+  set(CMAKE_CXX_STANDARD 17)
+  set(CMAKE_CXX_STANDARD_REQUIRED ON)
+  set(CMAKE_CXX_EXTENSIONS OFF)
   # Warnings are errors for the project's own tests and examples only, never for consumers.
   add_library(unicycle_control_warnings INTERFACE)
   target_compile_options(unicycle_control_warnings INTERFACE -Wall -Wextra -Wpedantic -Werror

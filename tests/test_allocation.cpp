@@ -7,12 +7,15 @@
 
 #include "unicycle_control/unicycle_control.hpp"
 
+// glibc's own allocator entry points, which the replacements below forward to.
+// NOLINTBEGIN(bugprone-reserved-identifier, readability-identifier-naming)
 extern "C" {
 void* __libc_malloc(std::size_t);
 void* __libc_calloc(std::size_t, std::size_t);
 void* __libc_realloc(void*, std::size_t);
 void __libc_free(void*);
 }
+// NOLINTEND(bugprone-reserved-identifier, readability-identifier-naming)
 
 namespace {
 bool g_counting = false;

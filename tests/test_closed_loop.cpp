@@ -33,7 +33,7 @@ struct NonholonomicIntegrator {  // (4)
   using State = IntegratorState<double>;
   using Input = IntegratorInput<double>;
   State derivative(const State& x, const Input& u) const {
-    return State(u[0], u[1], x[0] * u[1] - x[1] * u[0]);
+    return {u[0], u[1], x[0] * u[1] - x[1] * u[0]};
   }
 };
 

@@ -4,6 +4,8 @@
 
 namespace unicycle_control {
 
+// S is a type used as a template argument, which cannot be parenthesised.
+// NOLINTBEGIN(bugprone-macro-parentheses)
 #define UNICYCLE_CONTROL_INSTANTIATE(S)                                             \
   template struct DynamicModelParams<S>;                                            \
   template class DynamicModel<S>;                                                   \
@@ -33,5 +35,6 @@ UNICYCLE_CONTROL_INSTANTIATE(float)
 UNICYCLE_CONTROL_INSTANTIATE(double)
 
 #undef UNICYCLE_CONTROL_INSTANTIATE
+// NOLINTEND(bugprone-macro-parentheses)
 
 }  // namespace unicycle_control

@@ -24,7 +24,7 @@ TEMPLATE_TEST_CASE("kinematic invariant law gives Vdot of Prop 3-1 at sampled st
   const S k2 = law.gains().k2;
   auto gen = test_support::rng(10);
   for (int i = 0; i < 1000; ++i) {
-    const IntegratorState<S> x = test_support::uniform<IntegratorState<S>>(gen, -3, 3);
+    const auto x = test_support::uniform<IntegratorState<S>>(gen, -3, 3);
     const IntegratorInput<S> u = law(x);
     // (4): xdot = (u1, u2, x1 u2 - x2 u1); V = |x|^2 / 2.
     const S x3dot = x[0] * u[1] - x[1] * u[0];
@@ -45,8 +45,7 @@ TEMPLATE_TEST_CASE("dynamic invariant law gives x3ddot of Prop 3-4 at sampled st
   const auto& g = law.gains();
   auto gen = test_support::rng(11);
   for (int i = 0; i < 1000; ++i) {
-    const DoubleIntegratorState<S> rho =
-        test_support::uniform<DoubleIntegratorState<S>>(gen, -3, 3);
+    const auto rho = test_support::uniform<DoubleIntegratorState<S>>(gen, -3, 3);
     const IntegratorInput<S> u = law(rho);
     // (5): x3dot = x1 x2dot - x2 x1dot, x3ddot = x1 u2 - x2 u1.
     const S x3dot = rho[0] * rho[4] - rho[1] * rho[3];
@@ -95,7 +94,7 @@ TEMPLATE_TEST_CASE("switch selects the law by the eta rule", "[eta]", float, dou
   auto gen = test_support::rng(12);
   int singular = 0;
   for (int i = 0; i < 2000; ++i) {
-    const IntegratorState<S> x = test_support::uniform<IntegratorState<S>>(gen, -2, 2);
+    const auto x = test_support::uniform<IntegratorState<S>>(gen, -2, 2);
     const S eta = singularity_measure(x);
     if (std::abs(std::abs(eta) - eta_bar) < S(1e-3)) continue;  // rounding can tip the boundary
     const Law expected = std::abs(eta) >= eta_bar ? Law::kSingularity : Law::kInvariant;

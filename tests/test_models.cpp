@@ -21,7 +21,7 @@ TEMPLATE_TEST_CASE("kinematic model moves along the heading and turns at omega",
   // The rolling constraint xdot sin(theta) - ydot cos(theta) = 0 holds at any pose.
   auto gen = test_support::rng(1);
   for (int i = 0; i < 100; ++i) {
-    const Pose<S> pose = test_support::uniform<Pose<S>>(gen, -10, 10);
+    const auto pose = test_support::uniform<Pose<S>>(gen, -10, 10);
     const Pose<S> d = model.derivative(pose, test_support::uniform<Velocity<S>>(gen, -3, 3));
     CHECK(std::abs(d[0] * std::sin(pose[2]) - d[1] * std::cos(pose[2])) <
           S(10) * test_support::tight<S>());

@@ -41,15 +41,14 @@ TEMPLATE_TEST_CASE("coordinate transforms round-trip to rounding", "[transforms]
   auto gen = test_support::rng(2);
   const S tol = round_trip_tolerance<S>();
   for (int i = 0; i < 1000; ++i) {
-    const Pose<S> pose = test_support::uniform<Pose<S>>(gen, -3, 3);
+    const auto pose = test_support::uniform<Pose<S>>(gen, -3, 3);
     CHECK((pose_from_integrator(to_integrator(pose)) - pose).norm() < tol);
-    const IntegratorState<S> x = test_support::uniform<IntegratorState<S>>(gen, -3, 3);
+    const auto x = test_support::uniform<IntegratorState<S>>(gen, -3, 3);
     CHECK((to_integrator(pose_from_integrator(x)) - x).norm() < S(4) * tol);
 
-    const DynamicState<S> state = test_support::uniform<DynamicState<S>>(gen, -3, 3);
+    const auto state = test_support::uniform<DynamicState<S>>(gen, -3, 3);
     CHECK((state_from_double_integrator(to_double_integrator(state)) - state).norm() < tol);
-    const DoubleIntegratorState<S> rho =
-        test_support::uniform<DoubleIntegratorState<S>>(gen, -3, 3);
+    const auto rho = test_support::uniform<DoubleIntegratorState<S>>(gen, -3, 3);
     CHECK((to_double_integrator(state_from_double_integrator(rho)) - rho).norm() < S(4) * tol);
   }
 }
@@ -62,16 +61,16 @@ TEMPLATE_TEST_CASE("input transforms round-trip to rounding", "[transforms]", fl
   model.mass = S(7);
   model.inertia = S(3);
   for (int i = 0; i < 1000; ++i) {
-    const DynamicState<S> state = test_support::uniform<DynamicState<S>>(gen, -3, 3);
+    const auto state = test_support::uniform<DynamicState<S>>(gen, -3, 3);
     const Pose<S> pose = state.template head<3>();
-    const Velocity<S> vel = test_support::uniform<Velocity<S>>(gen, -3, 3);
+    const auto vel = test_support::uniform<Velocity<S>>(gen, -3, 3);
     CHECK(
         (integrator_input_to_velocity(pose, velocity_to_integrator_input(pose, vel)) - vel).norm() <
         tol);
-    const IntegratorInput<S> u = test_support::uniform<IntegratorInput<S>>(gen, -3, 3);
+    const auto u = test_support::uniform<IntegratorInput<S>>(gen, -3, 3);
     CHECK((velocity_to_integrator_input(pose, integrator_input_to_velocity(pose, u)) - u).norm() <
           tol);
-    const Wrench<S> wrench = test_support::uniform<Wrench<S>>(gen, -30, 30);
+    const auto wrench = test_support::uniform<Wrench<S>>(gen, -30, 30);
     CHECK((integrator_input_to_wrench(state, wrench_to_integrator_input(state, wrench, model),
                                       model) -
            wrench)
@@ -89,8 +88,8 @@ TEST_CASE("kinematic unicycle in x coordinates is the nonholonomic integrator 4"
   auto gen = test_support::rng(4);
   const double h = 1e-5;
   for (int i = 0; i < 200; ++i) {
-    const Pose<double> pose = test_support::uniform<Pose<double>>(gen, -2, 2);
-    const Velocity<double> vel = test_support::uniform<Velocity<double>>(gen, -2, 2);
+    const auto pose = test_support::uniform<Pose<double>>(gen, -2, 2);
+    const auto vel = test_support::uniform<Velocity<double>>(gen, -2, 2);
     const Pose<double> dot = model.derivative(pose, vel);
     const Eigen::Vector3d numeric = (to_integrator(Pose<double>(pose + h * dot)) -
                                      to_integrator(Pose<double>(pose - h * dot))) /
@@ -109,8 +108,8 @@ TEST_CASE("dynamic unicycle in rho coordinates is the double integrator 5", "[tr
   auto gen = test_support::rng(5);
   const double h = 1e-5;
   for (int i = 0; i < 200; ++i) {
-    const DynamicState<double> state = test_support::uniform<DynamicState<double>>(gen, -2, 2);
-    const Wrench<double> wrench = test_support::uniform<Wrench<double>>(gen, -20, 20);
+    const auto state = test_support::uniform<DynamicState<double>>(gen, -2, 2);
+    const auto wrench = test_support::uniform<Wrench<double>>(gen, -20, 20);
     const DynamicState<double> dot = model.derivative(state, wrench);
     const Eigen::Matrix<double, 5, 1> numeric =
         (to_double_integrator(DynamicState<double>(state + h * dot)) -

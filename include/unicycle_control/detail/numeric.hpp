@@ -59,7 +59,7 @@ SingularTerm<Scalar> singular_term(const Scalar& x1, const Scalar& x2, const Sca
     return {Scalar(0), Scalar(0), Scalar(0)};
   }
   const Scalar r = sqrt(r2);
-  const Scalar cap = eta_saturation<Scalar>();
+  const auto cap = eta_saturation<Scalar>();
   // |x3| > cap * r cannot overflow: r <= sqrt(max) and cap is far below sqrt(max).
   Scalar eta = cap;
   if (abs(x3) <= cap * r) {
