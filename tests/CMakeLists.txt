@@ -12,6 +12,7 @@ add_executable(unicycle_control_tests
   test_rk4.cpp
   test_closed_loop.cpp
   test_validation.cpp
+  test_real_robot.cpp
   test_instantiation.cpp)
 target_link_libraries(unicycle_control_tests PRIVATE
   unicycle_control::unicycle_control unicycle_control_catch_main unicycle_control_warnings)

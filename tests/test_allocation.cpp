@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 #include <cstddef>
 #include <cstdlib>
+#include <limits>
 
 #include "unicycle_control/unicycle_control.hpp"
 
@@ -63,6 +64,39 @@ TEST_CASE("the allocation counter sees malloc and operator new", "[allocation]")
           Eigen::VectorXd v(100);
           g_escape = v.data();
         }) == 1);
+}
+
+TEMPLATE_TEST_CASE("control loop update allocates nothing", "[allocation]", float, double) {
+  using S = TestType;
+  ControlLoop<DynamicController<S>> loop({}, {}, WrenchLimits<S>{});
+  ControlLoop<KinematicController<S>> kinematic;
+  const DifferentialDrive<S> drive;
+  const DynamicModel<S> model;
+  DynamicState<S> state;
+  state << S(0), S(2), S(0), S(0), S(0);
+  Pose<S> pose(S(0), S(2), S(0));
+  const S dt = S(1e-3);
+  S checksum = S(0);
+  const long count = allocations_during([&] {
+    for (int k = 0; k < 100000; ++k) {
+      const S t = S(k) * dt;
+      const auto out = loop.update(t, state);
+      const Wrench<S> applied = drive.achievable_wrench(out.command);
+      state = rk4_step([&](S, const DynamicState<S>& s) { return model.derivative(s, applied); }, t,
+                       state, dt);
+      const auto kin = kinematic.update(t, pose);
+      pose = rk4_step(
+          [&](S, const Pose<S>& p) { return KinematicModel<S>{}.derivative(p, kin.command); }, t,
+          pose, dt);
+      checksum += out.command.sum() + kin.command.sum();
+    }
+    DynamicState<S> bad = state;
+    bad[0] = std::numeric_limits<S>::quiet_NaN();
+    checksum += loop.update(S(100), bad).command.sum();
+  });
+  CHECK(count == 0);
+  CHECK(std::isfinite(checksum));
+  CHECK(loop.switch_count() >= 1);  // the loop really ran through the parking manoeuvre
 }
 
 TEMPLATE_TEST_CASE("control and RK4 step paths allocate nothing", "[allocation]", float, double) {

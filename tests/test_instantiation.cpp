@@ -25,6 +25,16 @@ namespace unicycle_control {
   template struct DynamicControllerParams<S>;                                       \
   template class DynamicController<S>;                                              \
   template struct WrenchLimits<S>;                                                  \
+  template struct VelocityLimits<S>;                                                \
+  template struct DifferentialDriveParams<S>;                                       \
+  template class DifferentialDrive<S>;                                              \
+  template struct GoalTolerance<S>;                                                 \
+  template struct ControlLoopParams<S>;                                             \
+  template class ControlLoop<KinematicController<S>>;                               \
+  template class ControlLoop<DynamicController<S>>;                                 \
+  template class ControlLoop<TrackedKinematicController<S>>;                        \
+  template class SwitchLog<S>;                                                      \
+  template struct SampledSimulationOptions<S>;                                      \
   template struct VelocityTrackingParams<S>;                                        \
   template class TrackedKinematicController<S>;                                     \
   template struct SimulationOptions<S>;                                             \

@@ -7,6 +7,7 @@
 #include "unicycle_control/detail/power_form_maps.hpp"
 #include "unicycle_control/dynamic_laws.hpp"
 #include "unicycle_control/dynamic_model.hpp"
+#include "unicycle_control/input_limits.hpp"
 #include "unicycle_control/switched_law.hpp"
 #include "unicycle_control/transforms.hpp"
 
@@ -36,6 +37,7 @@ class DynamicController {
   using State = DynamicState<Scalar>;
   using Input = Wrench<Scalar>;
   using Params = DynamicControllerParams<Scalar>;
+  using Limits = WrenchLimits<Scalar>;
   using Switched = SwitchedLaw<DynamicInvariantLaw<Scalar>, DynamicSingularityLaw<Scalar>>;
 
   /// @throws InvalidParameter if @p params is invalid.
@@ -44,13 +46,17 @@ class DynamicController {
         law_(DynamicInvariantLaw<Scalar>(params.invariant),
              DynamicSingularityLaw<Scalar>(params.singularity), params.eta_bar) {}
 
-  /// @brief The active law and its (F, N) at @p state.
+  /// @brief The active law (the paper's memoryless η rule) and its (F, N) at @p state.
   ControlOutput<Input> compute(const State& state) const noexcept {
-    const PowerForm<Scalar> z = to_power_form(state.template head<3>());
-    const DoubleIntegratorState<Scalar> rho = detail::double_integrator_from_power_form(z, state);
-    const Law law = law_.select(rho);
-    return {detail::wrench_from_integrator_input(z, state, law_.evaluate(law, rho), params_.model),
-            law};
+    return compute_at_threshold(state, law_.eta_bar());
+  }
+
+  /// @brief As compute(state), with hysteresis: leaving the invariant law takes |η| ≥ η̄ + h.
+  /// @param previous the law active before this call
+  /// @param hysteresis h ≥ 0 (0: the paper's rule)
+  ControlOutput<Input> compute(const State& state, Law previous,
+                               const Scalar& hysteresis) const noexcept {
+    return compute_at_threshold(state, law_.threshold(previous, hysteresis));
   }
 
   /// @brief (F, N) of the given @p law at @p state (for holding a law over an integration step).
@@ -72,6 +78,15 @@ class DynamicController {
   const Switched& switched_law() const noexcept { return law_; }
 
  private:
+  ControlOutput<Input> compute_at_threshold(const State& state,
+                                            const Scalar& threshold) const noexcept {
+    const PowerForm<Scalar> z = to_power_form(state.template head<3>());
+    const DoubleIntegratorState<Scalar> rho = detail::double_integrator_from_power_form(z, state);
+    const Law law = unicycle_control::select_law(rho, threshold);
+    return {detail::wrench_from_integrator_input(z, state, law_.evaluate(law, rho), params_.model),
+            law};
+  }
+
   Params params_;
   Switched law_;
 };

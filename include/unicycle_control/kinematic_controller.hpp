@@ -5,6 +5,7 @@
 
 #include "unicycle_control/control_output.hpp"
 #include "unicycle_control/detail/power_form_maps.hpp"
+#include "unicycle_control/input_limits.hpp"
 #include "unicycle_control/kinematic_laws.hpp"
 #include "unicycle_control/switched_law.hpp"
 #include "unicycle_control/transforms.hpp"
@@ -33,6 +34,7 @@ class KinematicController {
   using State = Pose<Scalar>;
   using Input = Velocity<Scalar>;
   using Params = KinematicControllerParams<Scalar>;
+  using Limits = VelocityLimits<Scalar>;
   using Switched = SwitchedLaw<KinematicInvariantLaw<Scalar>, KinematicSingularityLaw<Scalar>>;
 
   /// @throws InvalidParameter if @p params is invalid.
@@ -41,12 +43,17 @@ class KinematicController {
         law_(KinematicInvariantLaw<Scalar>(params.invariant),
              KinematicSingularityLaw<Scalar>(params.singularity), params.eta_bar) {}
 
-  /// @brief The active law and its (v, ω) at @p pose.
+  /// @brief The active law (the paper's memoryless η rule) and its (v, ω) at @p pose.
   ControlOutput<Input> compute(const State& pose) const noexcept {
-    const PowerForm<Scalar> z = to_power_form(pose);
-    const IntegratorState<Scalar> x = detail::integrator_from_power_form(z);
-    const Law law = law_.select(x);
-    return {detail::velocity_from_integrator_input(z, law_.evaluate(law, x)), law};
+    return compute_at_threshold(pose, law_.eta_bar());
+  }
+
+  /// @brief As compute(pose), with hysteresis: leaving the invariant law takes |η| ≥ η̄ + h.
+  /// @param previous the law active before this call
+  /// @param hysteresis h ≥ 0 (0: the paper's rule)
+  ControlOutput<Input> compute(const State& pose, Law previous,
+                               const Scalar& hysteresis) const noexcept {
+    return compute_at_threshold(pose, law_.threshold(previous, hysteresis));
   }
 
   /// @brief (v, ω) of the given @p law at @p pose (for holding a law over an integration step).
@@ -66,6 +73,14 @@ class KinematicController {
   const Switched& switched_law() const noexcept { return law_; }
 
  private:
+  ControlOutput<Input> compute_at_threshold(const State& pose,
+                                            const Scalar& threshold) const noexcept {
+    const PowerForm<Scalar> z = to_power_form(pose);
+    const IntegratorState<Scalar> x = detail::integrator_from_power_form(z);
+    const Law law = unicycle_control::select_law(x, threshold);
+    return {detail::velocity_from_integrator_input(z, law_.evaluate(law, x)), law};
+  }
+
   Params params_;
   Switched law_;
 };

@@ -38,6 +38,12 @@ class SwitchedLaw {
   /// @brief The law the paper's rule selects at @p x (see select_law()).
   Law select(const State& x) const noexcept { return select_law(x, eta_bar_); }
 
+  /// @brief The threshold on |η| for leaving @p previous: η̄ + h out of the invariant law,
+  /// η̄ out of the singularity law (h = 0 is the paper's memoryless rule).
+  Scalar threshold(Law previous, const Scalar& hysteresis) const noexcept {
+    return previous == Law::kInvariant ? eta_bar_ + hysteresis : eta_bar_;
+  }
+
   /// @brief The output of the given @p law at @p x.
   Input evaluate(Law law, const State& x) const noexcept {
     return law == Law::kInvariant ? invariant_(x) : singularity_(x);

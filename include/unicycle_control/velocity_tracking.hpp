@@ -7,9 +7,9 @@
 
 #include "unicycle_control/control_output.hpp"
 #include "unicycle_control/detail/validation.hpp"
+#include "unicycle_control/input_limits.hpp"
 #include "unicycle_control/kinematic_controller.hpp"
 #include "unicycle_control/table1.hpp"
-#include "unicycle_control/wrench_limits.hpp"
 
 namespace unicycle_control {
 
@@ -40,6 +40,7 @@ class TrackedKinematicController {
   using State = DynamicState<Scalar>;
   using Input = Wrench<Scalar>;
   using Params = VelocityTrackingParams<Scalar>;
+  using Limits = WrenchLimits<Scalar>;
 
   /// @throws InvalidParameter if @p params is invalid.
   explicit TrackedKinematicController(const Params& params = {})
@@ -48,6 +49,14 @@ class TrackedKinematicController {
   /// @brief The active law and the tracking (F, N) at @p state.
   ControlOutput<Input> compute(const State& state) const noexcept {
     const ControlOutput<Velocity<Scalar>> reference = kinematic_.compute(state.template head<3>());
+    return {track(state, reference.input), reference.law};
+  }
+
+  /// @brief As compute(state), with hysteresis on the kinematic controller's η switch.
+  ControlOutput<Input> compute(const State& state, Law previous,
+                               const Scalar& hysteresis) const noexcept {
+    const ControlOutput<Velocity<Scalar>> reference =
+        kinematic_.compute(state.template head<3>(), previous, hysteresis);
     return {track(state, reference.input), reference.law};
   }
 
@@ -67,7 +76,7 @@ class TrackedKinematicController {
     const Input wrench(
         params_.force_gain * (reference[input_index::kLinear] - state[state_index::kV]),
         params_.torque_gain * (reference[input_index::kAngular] - state[state_index::kOmega]));
-    return params_.limits ? clamp(wrench, *params_.limits) : wrench;
+    return params_.limits ? limit(wrench, *params_.limits) : wrench;
   }
 
   Params params_;

@@ -31,6 +31,23 @@ bool is_finite(const Scalar& value) noexcept {
   }
 }
 
+/// @brief True when @p value is NaN; like is_finite(), correct under -ffast-math too.
+template <typename Scalar>
+bool is_nan(const Scalar& value) noexcept {
+  if constexpr (std::is_same_v<Scalar, double>) {
+    std::uint64_t bits = 0;
+    std::memcpy(&bits, &value, sizeof bits);
+    return (bits & 0x7fffffffffffffffULL) > 0x7ff0000000000000ULL;
+  } else if constexpr (std::is_same_v<Scalar, float>) {
+    std::uint32_t bits = 0;
+    std::memcpy(&bits, &value, sizeof bits);
+    return (bits & 0x7fffffffU) > 0x7f800000U;
+  } else {
+    using std::isnan;
+    return isnan(value);
+  }
+}
+
 /// @brief Largest |η| the invariant-manifold laws act on; beyond it the state is numerically on
 /// the singular set (r below one rounding unit of |x3|), and the singular term saturates here.
 template <typename Scalar>

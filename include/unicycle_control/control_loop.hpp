@@ -1,0 +1,212 @@
+/// @file
+/// @brief A controller for a robot's control loop: called once per period with the measured
+/// state, it returns the command to hold until the next call (zero-order hold).
+///
+/// It drives the robot to a goal pose (goal_frame.hpp), keeps the active law, the switch count
+/// and recent switch times, optionally adds hysteresis to the η switch, and tells when the goal
+/// is reached. update() never allocates and never throws; a non-finite measurement gives a zero
+/// command and LoopStatus::kInvalidMeasurement, never a NaN command.
+#pragma once
+
+#include <cmath>
+#include <optional>
+
+#include "unicycle_control/control_output.hpp"
+#include "unicycle_control/detail/numeric.hpp"
+#include "unicycle_control/detail/validation.hpp"
+#include "unicycle_control/goal_frame.hpp"
+#include "unicycle_control/input_limits.hpp"
+#include "unicycle_control/state.hpp"
+#include "unicycle_control/switch_log.hpp"
+
+namespace unicycle_control {
+
+/// @brief When the goal counts as reached: all bounds hold at once.
+template <typename Scalar>
+struct GoalTolerance {
+  Scalar position = Scalar(0.01);           ///< distance to the goal [m], > 0
+  Scalar heading = Scalar(EIGEN_PI / 180);  ///< |θ − θg| wrapped [rad], > 0 (1°)
+  Scalar speed = Scalar(0.01);              ///< |v| [m/s], > 0 (dynamic state only)
+  Scalar turn_rate = Scalar(0.01);          ///< |ω| [rad/s], > 0 (dynamic state only)
+
+  /// @throws InvalidParameter naming the first invalid field.
+  void validate() const {
+    detail::require_positive("GoalTolerance::position", position);
+    detail::require_positive("GoalTolerance::heading", heading);
+    detail::require_positive("GoalTolerance::speed", speed);
+    detail::require_positive("GoalTolerance::turn_rate", turn_rate);
+  }
+};
+
+/// @brief Behaviour of a ControlLoop beyond the controller's own parameters.
+template <typename Scalar>
+struct ControlLoopParams {
+  GoalTolerance<Scalar> tolerance;
+  /// Hysteresis h on the η switch [-], ≥ 0: the invariant law is left only at |η| ≥ η̄ + h.
+  /// 0 (default) is the paper's memoryless switch.
+  Scalar eta_hysteresis = Scalar(0);
+  /// Once the goal is reached, command zero until reset() or set_goal(). Off by default: the
+  /// law's command is already small there, and a zero wrench lets a dynamic robot coast (the
+  /// model has no friction); turn it on for a kinematic base, or one that brakes when idle.
+  bool stop_at_goal = false;
+
+  /// @throws InvalidParameter naming the first invalid field.
+  void validate() const {
+    tolerance.validate();
+    detail::require_non_negative("ControlLoopParams::eta_hysteresis", eta_hysteresis);
+  }
+};
+
+/// @brief What the last update() did.
+enum class LoopStatus {
+  kRunning,             ///< a law's command is out
+  kGoalReached,         ///< within tolerance now (or stopped there, with stop_at_goal)
+  kInvalidMeasurement,  ///< the measurement or time was not finite: command zero
+};
+
+/// @brief A switched controller (KinematicController, DynamicController or
+/// TrackedKinematicController) run as a sampled-data control loop towards a goal pose.
+///
+/// Heading: the robot's heading relative to the goal is wrapped into (−π, π] when the loop
+/// starts (first update after construction, reset() or set_goal()) and then followed
+/// continuously, each measured change wrapped into (−π, π], so x1 = θ never jumps by 2π when
+/// the robot crosses ±π, and θ and θ + 2πk measurements give the same command.
+template <typename Controller>
+class ControlLoop {
+ public:
+  using State = typename Controller::State;
+  using Input = typename Controller::Input;
+  using Scalar = typename State::Scalar;
+  using Limits = typename Controller::Limits;
+  static constexpr bool kHasVelocities = State::RowsAtCompileTime == 5;
+
+  /// @brief The result of one update().
+  struct Output {
+    Input command;      ///< hold until the next update()
+    Law law;            ///< the active law
+    LoopStatus status;  ///< what this update did
+  };
+
+  /// @param controller the controller's parameters (gains, η̄, model)
+  /// @param params tolerances, hysteresis, stopping
+  /// @param limits optional bounds applied to every command
+  /// @throws InvalidParameter if any parameter is invalid.
+  explicit ControlLoop(const typename Controller::Params& controller = {},
+                       const ControlLoopParams<Scalar>& params = {},
+                       const std::optional<Limits>& limits = std::nullopt)
+      : controller_(controller), params_((params.validate(), params)), limits_(limits) {
+    if (limits_) limits_->validate();
+  }
+
+  /// @brief Sets a new goal (x_g, y_g, θ_g) and resets the loop.
+  /// @return false, leaving the goal unchanged, if @p goal is not finite.
+  bool set_goal(const Pose<Scalar>& goal) noexcept {
+    if (!all_finite(goal)) return false;
+    goal_ = goal;
+    reset();
+    return true;
+  }
+
+  /// @brief Forgets the active law, switches, heading history, goal-reached latch and command.
+  void reset() noexcept {
+    started_ = false;
+    reached_ = false;
+    law_ = Law::kSingularity;
+    status_ = LoopStatus::kRunning;
+    command_.setZero();
+    log_.clear();
+  }
+
+  /// @brief One control period: the command for the measured state at time @p t [s].
+  Output update(const Scalar& t, const State& measured) noexcept {
+    using std::abs;
+    using std::sqrt;
+    if (!detail::is_finite(t) || !all_finite(measured)) {
+      command_.setZero();
+      status_ = LoopStatus::kInvalidMeasurement;
+      return {command_, law_, status_};
+    }
+    State relative = to_goal_frame(measured, goal_);
+    const Scalar theta = measured[state_index::kTheta];
+    if (!started_) {
+      heading_ = relative[state_index::kTheta];  // wrapped by to_goal_frame
+    } else {
+      heading_ += wrap_angle(Scalar(theta - last_theta_));
+    }
+    last_theta_ = theta;
+    relative[state_index::kTheta] = heading_;
+
+    const bool within = within_tolerance(relative);
+    reached_ = reached_ || within;
+    if (reached_ && params_.stop_at_goal) {
+      started_ = true;
+      command_.setZero();
+      status_ = LoopStatus::kGoalReached;
+      return {command_, law_, status_};
+    }
+
+    const ControlOutput<Input> out =
+        started_ ? controller_.compute(relative, law_, params_.eta_hysteresis)
+                 : controller_.compute(relative);
+    if (started_ && out.law != law_) log_.record(t);
+    started_ = true;
+    law_ = out.law;
+    command_ = limits_ ? limit(out.input, *limits_) : out.input;
+    status_ = within ? LoopStatus::kGoalReached : LoopStatus::kRunning;
+    return {command_, law_, status_};
+  }
+
+  /// @brief The command of the last update(), zero before the first.
+  const Input& command() const noexcept { return command_; }
+  /// @brief The active law (kSingularity before the first update).
+  Law law() const noexcept { return law_; }
+  /// @brief The status of the last update().
+  LoopStatus status() const noexcept { return status_; }
+  /// @brief Whether the goal has been within tolerance at some update since the last reset.
+  bool goal_reached() const noexcept { return reached_; }
+  /// @brief Law switches since the last reset (the first law chosen is not a switch).
+  long switch_count() const noexcept { return log_.count(); }
+  /// @brief Times of the most recent switches.
+  const SwitchLog<Scalar>& switch_log() const noexcept { return log_; }
+  const Pose<Scalar>& goal() const noexcept { return goal_; }
+  const Controller& controller() const noexcept { return controller_; }
+  const ControlLoopParams<Scalar>& params() const noexcept { return params_; }
+
+ private:
+  template <typename Vector>
+  static bool all_finite(const Vector& v) noexcept {
+    for (int i = 0; i < v.size(); ++i) {
+      if (!detail::is_finite(v[i])) return false;
+    }
+    return true;
+  }
+
+  bool within_tolerance(const State& relative) const noexcept {
+    using std::abs;
+    const GoalTolerance<Scalar>& tol = params_.tolerance;
+    const Scalar x = relative[state_index::kX];
+    const Scalar y = relative[state_index::kY];
+    bool ok = x * x + y * y <= tol.position * tol.position &&
+              abs(wrap_angle(relative[state_index::kTheta])) <= tol.heading;
+    if constexpr (kHasVelocities) {
+      ok = ok && abs(relative[state_index::kV]) <= tol.speed &&
+           abs(relative[state_index::kOmega]) <= tol.turn_rate;
+    }
+    return ok;
+  }
+
+  Controller controller_;
+  ControlLoopParams<Scalar> params_;
+  std::optional<Limits> limits_;
+  Pose<Scalar> goal_ = Pose<Scalar>::Zero();
+  bool started_ = false;
+  bool reached_ = false;
+  Law law_ = Law::kSingularity;
+  LoopStatus status_ = LoopStatus::kRunning;
+  Input command_ = Input::Zero();
+  Scalar heading_ = Scalar(0);
+  Scalar last_theta_ = Scalar(0);
+  SwitchLog<Scalar> log_;
+};
+
+}  // namespace unicycle_control
