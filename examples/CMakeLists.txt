@@ -1,3 +1,5 @@
-add_executable(parallel_parking parallel_parking.cpp)
-target_link_libraries(parallel_parking PRIVATE
-  unicycle_control::unicycle_control unicycle_control_warnings)
+foreach(example parallel_parking diff_drive_robot)
+  add_executable(${example} ${example}.cpp)
+  target_link_libraries(${example} PRIVATE
+    unicycle_control::unicycle_control unicycle_control_warnings)
+endforeach()

@@ -5,7 +5,6 @@
 //   parallel_parking [--controller kinematic|constrained|dynamic|all] [--eta-bar E] [--dt S]
 //                    [--duration S] [--start x,y,theta] [--force-limit N] [--torque-limit NM]
 //                    [--csv FILE] [--sweep E1,E2,...]
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -16,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "cli.hpp"
 #include "unicycle_control/unicycle_control.hpp"
 
 namespace uc = unicycle_control;
@@ -47,6 +47,7 @@ struct Options {
   uc::WrenchLimitsd limits;      // the constrained run's |F|, |N| bounds
   bool scaled_tracking = false;  // F = m K (v_ref - v), N = I K (w_ref - w) instead of F = K (...)
   double settle_band = 0.02;     // settling band, fraction of the initial distance
+  double control_period = 0;     // > 0: sampled-data control with a zero-order hold
   std::string csv;
   std::vector<double> sweep;
 };
@@ -67,6 +68,8 @@ options:
   --tracking T       unscaled: F = 200 (v_ref - v), N = 200 (w_ref - w)  (default)
                      scaled:   F = 200 m (v_ref - v), N = 200 I (w_ref - w)
   --settle-band B    settling band as a fraction of the initial distance (default: 0.02)
+  --control-period T sample the controller every T s and hold its command (zero-order
+                     hold) while RK4 integrates the model at --dt (default: continuous)
   --csv FILE         write one row per step and controller to FILE
   --sweep E1,E2,...  instead of one run, tabulate every controller for each eta_bar
   --help             print this help
@@ -75,39 +78,10 @@ Settling time: the last time the distance to the goal exceeds the settling band 
 initial distance by default); "never" if the run ends outside the band.
 )";
 
-[[noreturn]] void fail(const std::string& message) {
-  std::cerr << "parallel_parking: " << message << "\n(run with --help for usage)\n";
-  std::exit(2);
-}
-
-double parse_number(const std::string& flag, const std::string& text) {
-  errno = 0;
-  char* end = nullptr;
-  const double value = std::strtod(text.c_str(), &end);
-  if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE ||
-      !std::isfinite(value)) {
-    fail(flag + ": '" + text + "' is not a finite number");
-  }
-  return value;
-}
-
-double parse_positive(const std::string& flag, const std::string& text) {
-  const double value = parse_number(flag, text);
-  if (!(value > 0)) fail(flag + ": must be > 0, got " + text);
-  return value;
-}
-
-std::vector<double> parse_list(const std::string& flag, const std::string& text) {
-  std::vector<double> values;
-  std::size_t begin = 0;
-  while (true) {
-    const std::size_t comma = text.find(',', begin);
-    values.push_back(parse_number(flag, text.substr(begin, comma - begin)));
-    if (comma == std::string::npos) break;
-    begin = comma + 1;
-  }
-  return values;
-}
+using cli::fail;
+using cli::parse_list;
+using cli::parse_number;
+using cli::parse_positive;
 
 Options parse(int argc, char** argv) {
   Options options;
@@ -137,8 +111,7 @@ Options parse(int argc, char** argv) {
     } else if (flag == "--duration") {
       options.duration = parse_positive(flag, value);
     } else if (flag == "--start") {
-      const std::vector<double> pose = parse_list(flag, value);
-      if (pose.size() != 3) fail("--start: expected x,y,theta, got '" + value + "'");
+      const std::vector<double> pose = cli::parse_triple(flag, value);
       options.start = uc::Posed(pose[0], pose[1], pose[2]);
     } else if (flag == "--force-limit") {
       options.limits.max_force = parse_positive(flag, value);
@@ -149,6 +122,8 @@ Options parse(int argc, char** argv) {
         fail("--tracking: expected scaled or unscaled, got '" + value + "'");
       }
       options.scaled_tracking = value == "scaled";
+    } else if (flag == "--control-period") {
+      options.control_period = parse_positive(flag, value);
     } else if (flag == "--settle-band") {
       options.settle_band = parse_positive(flag, value);
     } else if (flag == "--csv") {
@@ -163,27 +138,45 @@ Options parse(int argc, char** argv) {
     }
   }
   if (options.duration < options.dt) fail("--duration must be at least --dt");
+  if (options.control_period > 0 && options.control_period < options.dt) {
+    fail("--control-period must be at least --dt");
+  }
   return options;
 }
 
-Run simulate(Kind kind, const Options& options, double eta_bar) {
+// The controller on the model: continuously (law evaluated at every RK4 stage) or, with
+// --control-period, through a ControlLoop whose command is held over each period.
+template <typename Controller>
+Run run_controller(const typename Controller::Params& params, const Options& options) {
   uc::DynamicStated start;
   start << options.start, 0.0, 0.0;
   const uc::DynamicModeld model;  // Table 1: m = 10 kg, I = 15 kg m^2
-  const uc::SimulationOptions<double> sim{options.dt, options.duration};
+  if (options.control_period <= 0) {
+    return uc::simulate(model, Controller(params), start, {options.dt, options.duration});
+  }
+  uc::ControlLoop<Controller> loop(params);
+  const auto records = uc::simulate_sampled(model, loop, start,
+                                            {options.control_period, options.dt, options.duration});
+  Run run;
+  run.samples.reserve(records.size());
+  for (const auto& r : records) run.samples.push_back({r.t, r.state, r.command, r.law});
+  return run;
+}
+
+Run simulate(Kind kind, const Options& options, double eta_bar) {
   if (kind == Kind::kDynamic) {
     uc::DynamicControllerParamsd params;
     params.eta_bar = eta_bar;
-    return uc::simulate(model, uc::DynamicControllerd(params), start, sim);
+    return run_controller<uc::DynamicControllerd>(params, options);
   }
   uc::VelocityTrackingParamsd params;  // gain 200 N s/m and 200 N m s/rad, unscaled
   params.controller.eta_bar = eta_bar;
   if (options.scaled_tracking) {
-    params.force_gain = uc::table1::kVelocityFeedbackGain * model.params().mass;
-    params.torque_gain = uc::table1::kVelocityFeedbackGain * model.params().inertia;
+    params.force_gain = uc::table1::kVelocityFeedbackGain * uc::table1::kMass;
+    params.torque_gain = uc::table1::kVelocityFeedbackGain * uc::table1::kInertia;
   }
   if (kind == Kind::kConstrained) params.limits = options.limits;
-  return uc::simulate(model, uc::TrackedKinematicControllerd(params), start, sim);
+  return run_controller<uc::TrackedKinematicControllerd>(params, options);
 }
 
 struct Summary {
@@ -253,6 +246,7 @@ void write_csv(const std::string& path, const std::vector<std::pair<Kind, Run>>&
 }  // namespace
 
 int main(int argc, char** argv) {
+  cli::program() = "parallel_parking";
   const Options options = parse(argc, argv);
   try {
     options.limits.validate();
@@ -262,7 +256,7 @@ int main(int argc, char** argv) {
       for (double eta_bar : options.sweep) {
         for (Kind kind : options.kinds) {
           const Summary s = summarise(simulate(kind, options, eta_bar), options.settle_band);
-          std::printf("%-8g %-12s %8d %-28s %9s %9.1f %9.1f %10.2e\n", eta_bar, name(kind),
+          std::printf("%-8g %-12s %8d %-28s %9s %9.4g %9.4g %10.2e\n", eta_bar, name(kind),
                       s.switches, format_times(s.switch_times).c_str(),
                       format_settling(s.settling_time).c_str(), s.peak_force, s.peak_torque,
                       s.final_distance);
@@ -273,6 +267,9 @@ int main(int argc, char** argv) {
     std::printf("parallel parking from (%g, %g, %g) at rest, eta_bar = %g, dt = %g s, %g s\n",
                 options.start[0], options.start[1], options.start[2], options.eta_bar, options.dt,
                 options.duration);
+    if (options.control_period > 0) {
+      std::printf("sampled-data control: period %g s, zero-order hold\n", options.control_period);
+    }
     std::vector<std::pair<Kind, Run>> runs;
     for (Kind kind : options.kinds) {
       runs.emplace_back(kind, simulate(kind, options, options.eta_bar));

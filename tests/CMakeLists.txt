@@ -77,3 +77,18 @@ if(UNICYCLE_CONTROL_BUILD_EXAMPLES)
       FIXTURES_REQUIRED parking_csv PASS_REGULAR_EXPRESSION "wrote 5 figures")
   endif()
 endif()
+
+# The differential-drive example parks at a goal given on the command line and rejects bad flags.
+if(UNICYCLE_CONTROL_BUILD_EXAMPLES)
+  add_test(NAME diff_drive_robot_parks
+    COMMAND diff_drive_robot --goal 3,-2,3.1 --start 0,0,-3.1 --rate 20 --max-wheel-torque 0.5
+      --noise-position 0.001 --duration 60)
+  set_tests_properties(diff_drive_robot_parks PROPERTIES
+    PASS_REGULAR_EXPRESSION "goal reached      at t = [0-9.]+ s")
+  add_test(NAME diff_drive_robot_rejects_bad_rate COMMAND diff_drive_robot --goal 1,1,0 --rate 0)
+  set_tests_properties(diff_drive_robot_rejects_bad_rate PROPERTIES
+    PASS_REGULAR_EXPRESSION "diff_drive_robot: --rate: must be > 0")
+  add_test(NAME diff_drive_robot_requires_goal COMMAND diff_drive_robot --rate 50)
+  set_tests_properties(diff_drive_robot_requires_goal PROPERTIES
+    PASS_REGULAR_EXPRESSION "diff_drive_robot: --goal x,y,theta is required")
+endif()
