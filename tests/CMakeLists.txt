@@ -24,6 +24,12 @@ target_link_libraries(unicycle_control_allocation_tests PRIVATE
   unicycle_control::unicycle_control unicycle_control_catch_main unicycle_control_warnings)
 catch_discover_tests(unicycle_control_allocation_tests EXTRA_ARGS --warn NoTests)
 
+# Reads the floating-point exception flags: nothing else may run in its process.
+add_executable(unicycle_control_finite_sweep test_finite_sweep.cpp)
+target_link_libraries(unicycle_control_finite_sweep PRIVATE
+  unicycle_control::unicycle_control unicycle_control_catch_main unicycle_control_warnings)
+catch_discover_tests(unicycle_control_finite_sweep EXTRA_ARGS --warn NoTests)
+
 # Every public header compiles on its own.
 file(GLOB_RECURSE public_headers RELATIVE ${PROJECT_SOURCE_DIR}/include
   CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/include/unicycle_control/*.hpp)
