@@ -8,6 +8,8 @@ include(CMakePackageConfigHelpers)
 
 option(UNICYCLE_CONTROL_BUILD_TESTS "Build the tests" ${PROJECT_IS_TOP_LEVEL})
 option(UNICYCLE_CONTROL_BUILD_EXAMPLES "Build the examples" ${PROJECT_IS_TOP_LEVEL})
+option(UNICYCLE_CONTROL_BUILD_FUZZER "Build the libFuzzer harness (clang)" OFF)
+option(UNICYCLE_CONTROL_SANITIZE "Build tests and examples with ASan + UBSan, no recovery" OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
@@ -49,16 +51,28 @@ if(UNICYCLE_CONTROL_BUILD_TESTS OR UNICYCLE_CONTROL_BUILD_EXAMPLES)
   set(CMAKE_CXX_STANDARD 17)
   set(CMAKE_CXX_STANDARD_REQUIRED ON)
   set(CMAKE_CXX_EXTENSIONS OFF)
-  # Warnings are errors for the project's own tests and examples only, never for consumers.
-  add_library(unicycle_control_warnings INTERFACE)
-  target_compile_options(unicycle_control_warnings INTERFACE -Wall -Wextra -Wpedantic -Werror
+  # Warnings are errors (and sanitizers, if asked) for the project's own tests and examples
+  # only, never for consumers.
+  add_library(unicycle_control_dev_options INTERFACE)
+  target_compile_options(unicycle_control_dev_options INTERFACE -Wall -Wextra -Wpedantic -Werror
     # GCC 12 reports Eigen 3.4.0's SSE packet loads on 3-float vectors as out of bounds after
     # inlining: a known false positive (Sophus #531, gtsam #1978), not a bug of this library.
     $<$<CXX_COMPILER_ID:GNU>:-Wno-array-bounds>)
+  if(UNICYCLE_CONTROL_SANITIZE)
+    # UBSan leaves 1.0 / 0.0 alone by default: float-divide-by-zero makes it an error.
+    set(sanitizers -fsanitize=address,undefined,float-divide-by-zero -fno-sanitize-recover=all
+      -fno-omit-frame-pointer)
+    target_compile_options(unicycle_control_dev_options INTERFACE ${sanitizers})
+    target_link_options(unicycle_control_dev_options INTERFACE ${sanitizers})
+  endif()
 endif()
 
 if(UNICYCLE_CONTROL_BUILD_EXAMPLES)
   add_subdirectory(examples)
+endif()
+
+if(UNICYCLE_CONTROL_BUILD_FUZZER)
+  add_subdirectory(fuzz)
 endif()
 
 if(UNICYCLE_CONTROL_BUILD_TESTS)

@@ -15,20 +15,53 @@ add_executable(unicycle_control_tests
   test_real_robot.cpp
   test_instantiation.cpp)
 target_link_libraries(unicycle_control_tests PRIVATE
-  unicycle_control::unicycle_control unicycle_control_catch_main unicycle_control_warnings)
+  unicycle_control::unicycle_control unicycle_control_catch_main unicycle_control_dev_options)
 catch_discover_tests(unicycle_control_tests EXTRA_ARGS --warn NoTests)
 
-# Counting malloc needs a binary of its own (it replaces malloc) and no sanitizer.
-add_executable(unicycle_control_allocation_tests test_allocation.cpp)
-target_link_libraries(unicycle_control_allocation_tests PRIVATE
-  unicycle_control::unicycle_control unicycle_control_catch_main unicycle_control_warnings)
-catch_discover_tests(unicycle_control_allocation_tests EXTRA_ARGS --warn NoTests)
+# Counting malloc needs a binary of its own (it replaces malloc) and no sanitizer, which
+# replaces malloc itself.
+if(NOT UNICYCLE_CONTROL_SANITIZE)
+  add_executable(unicycle_control_allocation_tests test_allocation.cpp)
+  target_link_libraries(unicycle_control_allocation_tests PRIVATE
+    unicycle_control::unicycle_control unicycle_control_catch_main unicycle_control_dev_options)
+  catch_discover_tests(unicycle_control_allocation_tests EXTRA_ARGS --warn NoTests)
+endif()
+
+# The library under -ffast-math: its own NaN and Inf checks must keep working.
+add_executable(unicycle_control_fast_math_tests test_fast_math.cpp)
+target_link_libraries(unicycle_control_fast_math_tests PRIVATE
+  unicycle_control::unicycle_control unicycle_control_catch_main unicycle_control_dev_options)
+target_compile_options(unicycle_control_fast_math_tests PRIVATE -ffast-math)
+catch_discover_tests(unicycle_control_fast_math_tests EXTRA_ARGS --warn NoTests)
 
 # Reads the floating-point exception flags: nothing else may run in its process.
 add_executable(unicycle_control_finite_sweep test_finite_sweep.cpp)
 target_link_libraries(unicycle_control_finite_sweep PRIVATE
-  unicycle_control::unicycle_control unicycle_control_catch_main unicycle_control_warnings)
+  unicycle_control::unicycle_control unicycle_control_catch_main unicycle_control_dev_options)
 catch_discover_tests(unicycle_control_finite_sweep EXTRA_ARGS --warn NoTests)
+
+# Property-based tests (RapidCheck, Debian librapidcheck-dev), seeded for reproducible CI runs.
+find_package(rapidcheck QUIET)
+if(rapidcheck_FOUND)
+  add_executable(unicycle_control_properties test_properties.cpp)
+  target_link_libraries(unicycle_control_properties PRIVATE
+    unicycle_control::unicycle_control unicycle_control_catch_main unicycle_control_dev_options
+    rapidcheck rapidcheck_catch)
+  catch_discover_tests(unicycle_control_properties EXTRA_ARGS --warn NoTests
+    PROPERTIES ENVIRONMENT "RC_PARAMS=max_success=10000 seed=42")
+else()
+  message(WARNING "rapidcheck not found (apt-get install librapidcheck-dev): property tests skipped")
+endif()
+
+# The fuzz corpus, replayed through the harness by the ordinary compiler.
+add_executable(unicycle_control_fuzz_replay
+  ${PROJECT_SOURCE_DIR}/fuzz/fuzz_controllers.cpp ${PROJECT_SOURCE_DIR}/fuzz/replay_main.cpp)
+target_link_libraries(unicycle_control_fuzz_replay PRIVATE
+  unicycle_control::unicycle_control unicycle_control_dev_options)
+add_test(NAME fuzz_corpus_replay
+  COMMAND unicycle_control_fuzz_replay ${PROJECT_SOURCE_DIR}/fuzz/corpus)
+set_tests_properties(fuzz_corpus_replay PROPERTIES
+  PASS_REGULAR_EXPRESSION "replayed [1-9][0-9]* inputs without a trap")
 
 # Every public header compiles on its own.
 file(GLOB_RECURSE public_headers RELATIVE ${PROJECT_SOURCE_DIR}/include
@@ -42,7 +75,7 @@ foreach(header IN LISTS public_headers)
 endforeach()
 add_library(unicycle_control_header_check OBJECT ${header_sources})
 target_link_libraries(unicycle_control_header_check PRIVATE
-  unicycle_control::unicycle_control unicycle_control_warnings)
+  unicycle_control::unicycle_control unicycle_control_dev_options)
 add_test(NAME headers_compile_alone
   COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target unicycle_control_header_check)
 

@@ -5,6 +5,7 @@
 // floating-point environment, which nothing else in the process may disturb.
 #include <catch2/catch.hpp>
 #include <cfenv>
+#include <cmath>
 #include <cstdint>
 #include <iostream>
 #include <limits>
@@ -104,10 +105,11 @@ bool finite(const V& v) {
 
 TEST_CASE("the floating-point flag check sees a division by zero and an overflow", "[finite]") {
   // Positive control: the same fetestexcept() reading catches what the sweeps must not do.
+  // log(0) and exp(1000) raise the flags through libm, not through a division UBSan would stop.
   std::feclearexcept(FE_ALL_EXCEPT);
-  volatile double zero = 0.0, big = 1e300;
-  volatile double q = 1.0 / zero;
-  volatile double p = big * big;
+  volatile double zero = 0.0, thousand = 1000.0;
+  volatile double q = std::log(zero);
+  volatile double p = std::exp(thousand);
   CHECK(std::fetestexcept(FE_DIVBYZERO) != 0);
   CHECK(std::fetestexcept(FE_OVERFLOW) != 0);
   CHECK(!finite(Eigen::Vector2d(q, p)));
