@@ -1,14 +1,19 @@
 // Parameter validation: every field x {NaN, +Inf, -Inf, 0, negative} throws InvalidParameter
 // naming the field and the value; Table 1 is accepted; sufficient conditions are reported.
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "unicycle_control/control_loop.hpp"
+#include "unicycle_control/differential_drive.hpp"
 #include "unicycle_control/dynamic_controller.hpp"
 #include "unicycle_control/dynamic_model.hpp"
 #include "unicycle_control/kinematic_controller.hpp"
+#include "unicycle_control/sampled_simulation.hpp"
 #include "unicycle_control/simulation.hpp"
 #include "unicycle_control/sufficient_conditions.hpp"
 #include "unicycle_control/velocity_tracking.hpp"
@@ -87,6 +92,61 @@ std::vector<Field<S>> all_fields() {
       {"WrenchLimits::max_force", tracked([](TP& p, S v) { p.limits->max_force = v; })});
   fields.push_back(
       {"WrenchLimits::max_torque", tracked([](TP& p, S v) { p.limits->max_torque = v; })});
+  const auto drive = [](auto setter) {
+    return [setter](S value) {
+      DifferentialDriveParams<S> p;
+      setter(p, value);
+      DifferentialDrive<S> d(p);
+    };
+  };
+  using DD = DifferentialDriveParams<S>;
+  fields.push_back(
+      {"DifferentialDriveParams::wheel_radius", drive([](DD& p, S v) { p.wheel_radius = v; })});
+  fields.push_back(
+      {"DifferentialDriveParams::track_width", drive([](DD& p, S v) { p.track_width = v; })});
+  fields.push_back({"DifferentialDriveParams::max_wheel_speed",
+                    drive([](DD& p, S v) { p.max_wheel_speed = v; })});
+  fields.push_back({"DifferentialDriveParams::max_wheel_torque",
+                    drive([](DD& p, S v) { p.max_wheel_torque = v; })});
+  const auto loop = [](auto setter) {
+    return [setter](S value) {
+      ControlLoopParams<S> p;
+      std::optional<VelocityLimits<S>> limits = VelocityLimits<S>{};
+      setter(p, *limits, value);
+      ControlLoop<KinematicController<S>> l({}, p, limits);
+    };
+  };
+  using LP = ControlLoopParams<S>;
+  using VL = VelocityLimits<S>;
+  fields.push_back(
+      {"GoalTolerance::position", loop([](LP& p, VL&, S v) { p.tolerance.position = v; })});
+  fields.push_back(
+      {"GoalTolerance::heading", loop([](LP& p, VL&, S v) { p.tolerance.heading = v; })});
+  fields.push_back({"GoalTolerance::speed", loop([](LP& p, VL&, S v) { p.tolerance.speed = v; })});
+  fields.push_back(
+      {"GoalTolerance::turn_rate", loop([](LP& p, VL&, S v) { p.tolerance.turn_rate = v; })});
+  fields.push_back({"VelocityLimits::max_speed", loop([](LP&, VL& l, S v) { l.max_speed = v; })});
+  fields.push_back(
+      {"VelocityLimits::max_turn_rate", loop([](LP&, VL& l, S v) { l.max_turn_rate = v; })});
+  const auto sampled = [](auto setter) {
+    return [setter](S value) {
+      SampledSimulationOptions<S> o;
+      o.control_period = S(1e30);  // so that any valid physics_dt fits under it
+      setter(o, value);
+      o.validate();
+    };
+  };
+  using SO = SampledSimulationOptions<S>;
+  fields.push_back({"SampledSimulationOptions::control_period", [](S v) {
+                      SampledSimulationOptions<S> o;
+                      o.physics_dt = std::numeric_limits<S>::denorm_min();
+                      o.control_period = v;
+                      o.validate();
+                    }});
+  fields.push_back(
+      {"SampledSimulationOptions::physics_dt", sampled([](SO& o, S v) { o.physics_dt = v; })});
+  fields.push_back(
+      {"SampledSimulationOptions::duration", sampled([](SO& o, S v) { o.duration = v; })});
   fields.push_back({"SimulationOptions::dt", [](S v) {
                       SimulationOptions<S> o;
                       o.dt = v;
@@ -112,7 +172,7 @@ TEMPLATE_TEST_CASE("every parameter rejects non-finite zero and negative values"
                                                       {S(-0.0), "= -0 "},
                                                       {S(-2.5), "-2.5"}};
   const auto fields = all_fields<S>();
-  CHECK(fields.size() == 22);
+  CHECK(fields.size() == 35);
   for (const auto& field : fields) {
     for (const auto& [value, text] : bad) {
       INFO(field.name << " = " << text);
@@ -128,9 +188,40 @@ TEMPLATE_TEST_CASE("every parameter rejects non-finite zero and negative values"
       }
       CHECK(threw);
     }
-    // The smallest positive value is valid for every field.
+    // The boundary: 0 is rejected above; the smallest and the largest positive values are valid.
     CHECK_NOTHROW(field.construct_with(std::numeric_limits<S>::denorm_min()));
+    if (field.name != "SampledSimulationOptions::physics_dt") {  // must stay under control_period
+      CHECK_NOTHROW(field.construct_with(std::numeric_limits<S>::max()));
+    }
   }
+}
+
+TEMPLATE_TEST_CASE("eta hysteresis accepts zero and rejects negative and non-finite values",
+                   "[validation]", float, double) {
+  using S = TestType;
+  const auto make = [](S h) {
+    ControlLoopParams<S> p;
+    p.eta_hysteresis = h;
+    ControlLoop<DynamicController<S>> loop({}, p);
+  };
+  CHECK_NOTHROW(make(S(0)));  // the boundary: the paper's memoryless switch
+  CHECK_NOTHROW(make(S(-0.0)));
+  CHECK_NOTHROW(make(std::numeric_limits<S>::max()));
+  for (S bad : {-std::numeric_limits<S>::denorm_min(), S(-1), std::numeric_limits<S>::quiet_NaN(),
+                std::numeric_limits<S>::infinity(), -std::numeric_limits<S>::infinity()}) {
+    CHECK_THROWS_WITH(make(bad), Catch::Matchers::Contains("ControlLoopParams::eta_hysteresis"));
+  }
+}
+
+TEST_CASE("physics step may equal but not exceed the control period", "[validation]") {
+  SampledSimulationOptions<double> o;
+  o.control_period = 0.01;
+  o.physics_dt = 0.01;
+  CHECK_NOTHROW(o.validate());
+  o.physics_dt = std::nextafter(0.01, 1.0);
+  CHECK_THROWS_WITH(o.validate(),
+                    Catch::Matchers::Contains("SampledSimulationOptions::physics_dt") &&
+                        Catch::Matchers::Contains("control_period"));
 }
 
 TEST_CASE("InvalidParameter is an invalid_argument", "[validation]") {
