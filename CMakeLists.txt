@@ -72,7 +72,7 @@ if(UNICYCLE_CONTROL_BUILD_EXAMPLES)
 endif()
 
 if(UNICYCLE_CONTROL_BUILD_FUZZER)
-  add_subdirectory(fuzz)
+  add_subdirectory(tests/fuzz)
 endif()
 
 if(UNICYCLE_CONTROL_BUILD_TESTS)

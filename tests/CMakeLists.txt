@@ -55,11 +55,11 @@ endif()
 
 # The fuzz corpus, replayed through the harness by the ordinary compiler.
 add_executable(unicycle_control_fuzz_replay
-  ${PROJECT_SOURCE_DIR}/fuzz/fuzz_controllers.cpp ${PROJECT_SOURCE_DIR}/fuzz/replay_main.cpp)
+  ${PROJECT_SOURCE_DIR}/tests/fuzz/fuzz_controllers.cpp ${PROJECT_SOURCE_DIR}/tests/fuzz/replay_main.cpp)
 target_link_libraries(unicycle_control_fuzz_replay PRIVATE
   unicycle_control::unicycle_control unicycle_control_dev_options)
 add_test(NAME fuzz_corpus_replay
-  COMMAND unicycle_control_fuzz_replay ${PROJECT_SOURCE_DIR}/fuzz/corpus)
+  COMMAND unicycle_control_fuzz_replay ${PROJECT_SOURCE_DIR}/tests/fuzz/corpus)
 set_tests_properties(fuzz_corpus_replay PROPERTIES
   PASS_REGULAR_EXPRESSION "replayed [1-9][0-9]* inputs without a trap")
 

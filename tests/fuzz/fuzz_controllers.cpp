@@ -1,7 +1,7 @@
 // libFuzzer harness over the transforms, laws, controllers, limits and the control loop: any
 // non-finite output for finite input inside the documented domain (|values| <= 1e6, headings
-// within +-100 pi) traps. Built with clang -fsanitize=fuzzer (fuzz/CMakeLists.txt); the corpus in
-// fuzz/corpus is replayed by a ctest test built with the ordinary compiler.
+// within +-100 pi) traps. Built with clang -fsanitize=fuzzer (tests/fuzz/CMakeLists.txt); the
+// corpus in tests/fuzz/corpus is replayed by a ctest test built with the ordinary compiler.
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
