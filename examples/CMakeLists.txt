@@ -1,5 +1,7 @@
-foreach(example parallel_parking diff_drive_robot)
+foreach(example parallel_parking diff_drive_robot robustness)
   add_executable(${example} ${example}.cpp)
   target_link_libraries(${example} PRIVATE
     unicycle_control::unicycle_control unicycle_control_dev_options)
 endforeach()
+find_package(Threads REQUIRED)
+target_link_libraries(robustness PRIVATE Threads::Threads)

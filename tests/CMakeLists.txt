@@ -131,3 +131,12 @@ if(UNICYCLE_CONTROL_BUILD_EXAMPLES)
   set_tests_properties(diff_drive_robot_requires_goal PROPERTIES
     PASS_REGULAR_EXPRESSION "diff_drive_robot: --goal x,y,theta is required")
 endif()
+
+# The robustness study's nominal figures (README): 1000 seeded start poses per controller.
+if(UNICYCLE_CONTROL_BUILD_EXAMPLES)
+  add_test(NAME robustness_nominal
+    COMMAND robustness --scenario nominal --samples 1000 --seed 1 --require-reached 97)
+  set_tests_properties(robustness_nominal PROPERTIES
+    PASS_REGULAR_EXPRESSION "nominal +kinematic +98\\.4%.*nominal +dynamic +98\\.1%"
+    FAIL_REGULAR_EXPRESSION "FAILED")
+endif()

@@ -1,0 +1,311 @@
+// Robustness study: random start poses (up to 10 m from the goal, any heading, at rest) parked
+// by the velocity-tracked kinematic and the dynamic controller on the dynamic model, nominally and
+// with model error, measurement noise, slow sampling, delay and saturation. Seeded: the same
+// flags give the same table.
+//
+//   robustness [--samples N] [--seed S] [--duration T] [--scenario NAME|all]
+//              [--controller kinematic|dynamic|all] [--threads K] [--csv FILE]
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <random>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "cli.hpp"
+#include "unicycle_control/unicycle_control.hpp"
+
+namespace uc = unicycle_control;
+
+namespace {
+
+constexpr double kPhysicsDt = 1e-3;
+constexpr double kPositionTolerance = 0.01;           // m
+constexpr double kHeadingTolerance = EIGEN_PI / 180;  // 1 degree
+constexpr double kNearGoal = 0.05;                    // m: switches closer than this are chatter
+
+enum class Scenario { kNominal, kModelError, kNoise, kSampling50ms, kDelay, kSaturation };
+const Scenario kAllScenarios[] = {Scenario::kNominal, Scenario::kModelError,
+                                  Scenario::kNoise,   Scenario::kSampling50ms,
+                                  Scenario::kDelay,   Scenario::kSaturation};
+
+const char* name(Scenario s) {
+  switch (s) {
+    case Scenario::kNominal:
+      return "nominal";
+    case Scenario::kModelError:
+      return "mass-inertia-30pc";
+    case Scenario::kNoise:
+      return "noise-1cm-1deg";
+    case Scenario::kSampling50ms:
+      return "sampling-50ms";
+    case Scenario::kDelay:
+      return "delay-1-sample";
+    case Scenario::kSaturation:
+      return "saturation-20";
+  }
+  return "?";
+}
+
+constexpr const char* kUsage = R"(usage: robustness [options]
+
+Parks the dynamic unicycle (Table 1: m = 10 kg, I = 15 kg m^2) from random start poses, at rest,
+up to 10 m from the goal (uniform over the disc) with any heading, using the velocity-tracked
+kinematic controller and the dynamic controller (Table 1 gains, eta_bar = 3), and tabulates per
+scenario the share of runs that reach the goal, final errors and switch counts.
+
+Base set-up: control at 100 Hz with a zero-order hold, physics by RK4 at 1 ms. Scenarios:
+  nominal             exact model, exact measurement
+  mass-inertia-30pc   the plant's m and I each off by a uniform factor in [0.7, 1.3]
+  noise-1cm-1deg      Gaussian measurement noise, sigma 1 cm on x and y, 1 degree on theta
+  sampling-50ms       control at 20 Hz instead of 100 Hz
+  delay-1-sample      each command applied one control period (10 ms) late
+  saturation-20       |F| <= 20 N and |N| <= 20 N m, clamped
+
+A run reaches the goal if its true pose is within 1 cm and 1 degree of it from some time on to
+the end of the run. Chatter: law switches while the true distance to the goal is below 5 cm.
+
+options:
+  --samples N        start poses per scenario and controller   (default: 1000)
+  --seed S           seed of the start poses and the noise      (default: 1)
+  --duration T       simulated time per run [s] > 0             (default: 60)
+  --scenario NAME    one of the above, or all                   (default: all)
+  --controller C     kinematic | dynamic | all                  (default: all)
+  --threads K        worker threads >= 1                        (default: all cores)
+  --eta-hysteresis H hysteresis on the eta switch >= 0           (default: 0, the paper's)
+  --require-reached P exit with status 1 if any row reaches the goal in under P %
+  --csv FILE         one row per run
+  --help             print this help
+)";
+
+struct Options {
+  long samples = 1000;
+  unsigned long seed = 1;
+  double duration = 60;
+  std::vector<Scenario> scenarios{std::begin(kAllScenarios), std::end(kAllScenarios)};
+  std::vector<bool> dynamic = {false, true};
+  unsigned threads = std::max(1U, std::thread::hardware_concurrency());
+  double eta_hysteresis = 0;
+  double require_reached = -1;  // percent; exit 1 if any row falls below
+  std::string csv;
+};
+
+long parse_count(const std::string& flag, const std::string& value, double max) {
+  const double v = cli::parse_positive(flag, value);
+  if (v != std::floor(v) || v > max)
+    cli::fail(flag + ": expected a whole number up to " + std::to_string(static_cast<long>(max)));
+  return static_cast<long>(v);
+}
+
+Options parse(int argc, char** argv) {
+  Options o;
+  for (int i = 1; i < argc; ++i) {
+    const std::string flag = argv[i];
+    if (flag == "--help" || flag == "-h") {
+      std::cout << kUsage;
+      std::exit(0);
+    }
+    if (i + 1 >= argc) cli::fail("unknown flag or missing value: " + flag);
+    const std::string value = argv[++i];
+    if (flag == "--samples") {
+      o.samples = parse_count(flag, value, 1e9);
+    } else if (flag == "--seed") {
+      const double s = cli::parse_non_negative(flag, value);
+      if (s != std::floor(s) || s > 1e15) cli::fail("--seed: expected a whole number");
+      o.seed = static_cast<unsigned long>(s);
+    } else if (flag == "--duration") {
+      o.duration = cli::parse_positive(flag, value);
+    } else if (flag == "--threads") {
+      o.threads = static_cast<unsigned>(parse_count(flag, value, 1024));
+    } else if (flag == "--scenario") {
+      if (value != "all") {
+        o.scenarios.clear();
+        for (Scenario s : kAllScenarios) {
+          if (value == name(s)) o.scenarios.push_back(s);
+        }
+        if (o.scenarios.empty()) cli::fail("--scenario: unknown scenario '" + value + "'");
+      }
+    } else if (flag == "--controller") {
+      if (value == "kinematic") {
+        o.dynamic = {false};
+      } else if (value == "dynamic") {
+        o.dynamic = {true};
+      } else if (value != "all") {
+        cli::fail("--controller: expected kinematic, dynamic or all, got '" + value + "'");
+      }
+    } else if (flag == "--eta-hysteresis") {
+      o.eta_hysteresis = cli::parse_non_negative(flag, value);
+    } else if (flag == "--require-reached") {
+      o.require_reached = cli::parse_non_negative(flag, value);
+    } else if (flag == "--csv") {
+      o.csv = value;
+    } else {
+      cli::fail("unknown flag: " + flag);
+    }
+  }
+  return o;
+}
+
+struct Result {
+  uc::Posed start;
+  bool reached = false;
+  double reach_time = -1;  // start of the final stay within tolerance
+  double final_distance = 0;
+  double final_heading = 0;
+  long switches = 0;
+  long near_goal_switches = 0;
+};
+
+template <typename Controller>
+Result run_one(const Options& o, Scenario scenario, const typename Controller::Params& params,
+               long index) {
+  std::seed_seq seq{static_cast<unsigned long>(o.seed), static_cast<unsigned long>(index)};
+  std::mt19937_64 gen(seq);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  Result result;
+  const double radius = 10.0 * std::sqrt(unit(gen));
+  const double bearing = 2 * EIGEN_PI * unit(gen);
+  result.start = uc::Posed(radius * std::cos(bearing), radius * std::sin(bearing),
+                           uc::wrap_angle(2 * EIGEN_PI * unit(gen)));
+  uc::DynamicModelParamsd plant;  // the controller keeps Table 1's nominal m and I
+  if (scenario == Scenario::kModelError) {
+    plant.mass *= 0.7 + 0.6 * unit(gen);
+    plant.inertia *= 0.7 + 0.6 * unit(gen);
+  }
+  const uc::DynamicModeld model(plant);
+  uc::ControlLoopParams<double> loop_params;
+  loop_params.eta_hysteresis = o.eta_hysteresis;
+  uc::ControlLoop<Controller> loop(params, loop_params);
+  const double period = scenario == Scenario::kSampling50ms ? 0.05 : 0.01;
+  const long substeps = std::lround(period / kPhysicsDt);
+  const long updates = std::lround(o.duration / period);
+  const uc::WrenchLimitsd saturation{20.0, 20.0, uc::LimitMode::kClamp};
+
+  uc::DynamicStated state;
+  state << result.start, 0.0, 0.0;
+  uc::Wrenchd pending = uc::Wrenchd::Zero();  // the delayed command
+  uc::Law last_law = uc::Law::kSingularity;
+  bool inside = false;
+  for (long k = 0; k < updates; ++k) {
+    const double t = static_cast<double>(k) * period;
+    const double distance = state.head<2>().norm();
+    const bool within =
+        distance <= kPositionTolerance && std::abs(uc::wrap_angle(state[2])) <= kHeadingTolerance;
+    if (within && !inside) result.reach_time = t;
+    inside = within;
+    uc::DynamicStated measured = state;
+    if (scenario == Scenario::kNoise) {
+      measured[0] += 0.01 * gauss(gen);
+      measured[1] += 0.01 * gauss(gen);
+      measured[2] += kHeadingTolerance * gauss(gen);
+    }
+    const auto out = loop.update(t, measured);
+    if (k > 0 && out.law != last_law && distance < kNearGoal) ++result.near_goal_switches;
+    last_law = out.law;
+    uc::Wrenchd applied = out.command;
+    if (scenario == Scenario::kDelay) std::swap(applied, pending);
+    if (scenario == Scenario::kSaturation) applied = uc::limit(applied, saturation);
+    const auto rhs = [&](double, const uc::DynamicStated& s) {
+      return model.derivative(s, applied);
+    };
+    for (long j = 0; j < substeps; ++j)
+      state = uc::rk4_step(rhs, t + j * kPhysicsDt, state, kPhysicsDt);
+  }
+  result.final_distance = state.head<2>().norm();
+  result.final_heading = std::abs(uc::wrap_angle(state[2]));
+  result.reached = inside && result.final_distance <= kPositionTolerance &&
+                   result.final_heading <= kHeadingTolerance;
+  if (!result.reached) result.reach_time = -1;
+  result.switches = loop.switch_count();
+  return result;
+}
+
+std::vector<Result> run_all(const Options& o, Scenario scenario, bool dynamic) {
+  std::vector<Result> results(static_cast<std::size_t>(o.samples));
+  std::atomic<long> next{0};
+  const auto worker = [&] {
+    for (long i = next++; i < o.samples; i = next++) {
+      results[static_cast<std::size_t>(i)] =
+          dynamic ? run_one<uc::DynamicControllerd>(o, scenario, {}, i)
+                  : run_one<uc::TrackedKinematicControllerd>(o, scenario, {}, i);
+    }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned k = 1; k < o.threads; ++k) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+  return results;
+}
+
+double percentile(std::vector<double> v, double p) {
+  std::sort(v.begin(), v.end());
+  const auto i = static_cast<std::size_t>(std::ceil(p / 100 * static_cast<double>(v.size()))) - 1;
+  return v[std::min(i, v.size() - 1)];
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  cli::program() = "robustness";
+  const Options o = parse(argc, argv);
+  std::ofstream csv;
+  if (!o.csv.empty()) {
+    csv.open(o.csv);
+    if (!csv) cli::fail("--csv: cannot open '" + o.csv + "' for writing");
+    csv << "scenario,controller,index,x0,y0,theta0,reached,reach_time,final_distance,"
+           "final_heading,switches,near_goal_switches\n";
+  }
+  std::printf(
+      "%ld start poses per row, seed %lu, %g s per run, eta hysteresis %g, goal: 1 cm and 1 deg\n",
+      o.samples, o.seed, o.duration, o.eta_hysteresis);
+  bool below = false;
+  std::printf("%-18s %-10s %8s %9s | %-27s | %-17s | %s\n", "scenario", "controller", "reached",
+              "t90 [s]", "final distance p50/p90/p99 [m]", "switches p50/p90/max",
+              "near-goal chatter: runs, mean");
+  for (Scenario scenario : o.scenarios) {
+    for (bool dynamic : o.dynamic) {
+      const std::vector<Result> results = run_all(o, scenario, dynamic);
+      std::vector<double> distance, switches, reach;
+      long reached = 0, chatter_runs = 0, chatter_total = 0;
+      for (std::size_t i = 0; i < results.size(); ++i) {
+        const Result& r = results[i];
+        distance.push_back(r.final_distance);
+        switches.push_back(static_cast<double>(r.switches));
+        reach.push_back(r.reached ? r.reach_time : 1e300);
+        reached += r.reached ? 1 : 0;
+        chatter_runs += r.near_goal_switches > 0 ? 1 : 0;
+        chatter_total += r.near_goal_switches;
+        if (csv) {
+          csv << name(scenario) << ',' << (dynamic ? "dynamic" : "kinematic") << ',' << i << ','
+              << r.start[0] << ',' << r.start[1] << ',' << r.start[2] << ',' << r.reached << ','
+              << r.reach_time << ',' << r.final_distance << ',' << r.final_heading << ','
+              << r.switches << ',' << r.near_goal_switches << '\n';
+        }
+      }
+      const double t90 = percentile(reach, 90);
+      char t90_text[32];
+      std::snprintf(t90_text, sizeof t90_text, t90 < 1e299 ? "%.1f" : "> run", t90);
+      std::printf(
+          "%-18s %-10s %7.1f%% %9s | %8.1e %8.1e %8.1e | %5.0f %5.0f %5.0f | %5.1f%%, %.2f\n",
+          name(scenario), dynamic ? "dynamic" : "kinematic",
+          100.0 * static_cast<double>(reached) / static_cast<double>(o.samples), t90_text,
+          percentile(distance, 50), percentile(distance, 90), percentile(distance, 99),
+          percentile(switches, 50), percentile(switches, 90), percentile(switches, 100),
+          100.0 * static_cast<double>(chatter_runs) / static_cast<double>(o.samples),
+          static_cast<double>(chatter_total) / static_cast<double>(o.samples));
+      std::fflush(stdout);
+      below = below || 100.0 * static_cast<double>(reached) <
+                           o.require_reached * static_cast<double>(o.samples);
+    }
+  }
+  if (below) {
+    std::printf("FAILED: a row reached the goal in under %g %% of the runs\n", o.require_reached);
+    return 1;
+  }
+  return 0;
+}
