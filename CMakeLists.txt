@@ -9,6 +9,7 @@ include(CMakePackageConfigHelpers)
 option(UNICYCLE_CONTROL_BUILD_TESTS "Build the tests" ${PROJECT_IS_TOP_LEVEL})
 option(UNICYCLE_CONTROL_BUILD_EXAMPLES "Build the examples" ${PROJECT_IS_TOP_LEVEL})
 option(UNICYCLE_CONTROL_BUILD_FUZZER "Build the libFuzzer harness (clang)" OFF)
+option(UNICYCLE_CONTROL_BUILD_BENCHMARKS "Build the benchmarks (Google Benchmark, Boost)" OFF)
 option(UNICYCLE_CONTROL_SANITIZE "Build tests and examples with ASan + UBSan, no recovery" OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -73,6 +74,10 @@ endif()
 
 if(UNICYCLE_CONTROL_BUILD_FUZZER)
   add_subdirectory(tests/fuzz)
+endif()
+
+if(UNICYCLE_CONTROL_BUILD_BENCHMARKS)
+  add_subdirectory(tests/benchmarks)
 endif()
 
 if(UNICYCLE_CONTROL_BUILD_TESTS)

@@ -1,7 +1,8 @@
-foreach(example parallel_parking diff_drive_robot robustness)
+foreach(example parallel_parking diff_drive_robot robustness sweep)
   add_executable(${example} ${example}.cpp)
   target_link_libraries(${example} PRIVATE
     unicycle_control::unicycle_control unicycle_control_dev_options)
 endforeach()
 find_package(Threads REQUIRED)
 target_link_libraries(robustness PRIVATE Threads::Threads)
+target_link_libraries(sweep PRIVATE Threads::Threads)

@@ -23,10 +23,11 @@ namespace uc = unicycle_control;
 
 namespace {
 
+constexpr double kPi = 3.14159265358979323846;
 constexpr double kPhysicsDt = 1e-3;
-constexpr double kPositionTolerance = 0.01;           // m
-constexpr double kHeadingTolerance = EIGEN_PI / 180;  // 1 degree
-constexpr double kNearGoal = 0.05;                    // m: switches closer than this are chatter
+constexpr double kPositionTolerance = 0.01;      // m
+constexpr double kHeadingTolerance = kPi / 180;  // 1 degree
+constexpr double kNearGoal = 0.05;               // m: switches closer than this are chatter
 
 enum class Scenario { kNominal, kModelError, kNoise, kSampling50ms, kDelay, kSaturation };
 const Scenario kAllScenarios[] = {Scenario::kNominal, Scenario::kModelError,
@@ -169,9 +170,9 @@ Result run_one(const Options& o, Scenario scenario, const typename Controller::P
   std::normal_distribution<double> gauss(0.0, 1.0);
   Result result;
   const double radius = 10.0 * std::sqrt(unit(gen));
-  const double bearing = 2 * EIGEN_PI * unit(gen);
+  const double bearing = 2 * kPi * unit(gen);
   result.start = uc::Posed(radius * std::cos(bearing), radius * std::sin(bearing),
-                           uc::wrap_angle(2 * EIGEN_PI * unit(gen)));
+                           uc::wrap_angle(2 * kPi * unit(gen)));
   uc::DynamicModelParamsd plant;  // the controller keeps Table 1's nominal m and I
   if (scenario == Scenario::kModelError) {
     plant.mass *= 0.7 + 0.6 * unit(gen);

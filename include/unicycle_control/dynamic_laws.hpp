@@ -62,9 +62,8 @@ class DynamicInvariantLaw {
   /// @return (u1, u2)
   Input operator()(const State& rho) const noexcept {
     const detail::SingularTerm<Scalar> s = detail::singular_term(rho[0], rho[1], rho[2]);
-    const Scalar c = gains_.k3 * s.eta;  // k3 x3 / r
-    return Input(-gains_.k1 * rho[0] - gains_.k2 * rho[3] + c * s.e2,
-                 -gains_.k1 * rho[1] - gains_.k2 * rho[4] - c * s.e1);
+    return Input(-gains_.k1 * rho[0] - gains_.k2 * rho[3] + gains_.k3 * s.t2,
+                 -gains_.k1 * rho[1] - gains_.k2 * rho[4] - gains_.k3 * s.t1);
   }
 
   const Gains& gains() const noexcept { return gains_; }

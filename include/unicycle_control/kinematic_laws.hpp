@@ -59,8 +59,7 @@ class KinematicInvariantLaw {
   /// @return (u1, u2)
   Input operator()(const State& x) const noexcept {
     const detail::SingularTerm<Scalar> s = detail::singular_term(x[0], x[1], x[2]);
-    const Scalar c = gains_.k2 * s.eta;  // k2 x3 / r
-    return Input(-gains_.k1 * x[0] + c * s.e2, -gains_.k1 * x[1] - c * s.e1);
+    return Input(-gains_.k1 * x[0] + gains_.k2 * s.t2, -gains_.k1 * x[1] - gains_.k2 * s.t1);
   }
 
   const Gains& gains() const noexcept { return gains_; }

@@ -55,36 +55,34 @@ Scalar eta_saturation() noexcept {
   return Scalar(1) / std::numeric_limits<Scalar>::epsilon();
 }
 
-/// @brief The bounded factors of the singular term x3 / r² · (x1, x2) of laws (6) and (8).
+/// @brief The singular term (x3 / r²) · (x1, x2) of laws (6) and (8), bounded and finite.
 ///
-/// x3 / r² · x2 = η · (x2 / r) with |x2 / r| ≤ 1 (equations.md, note 7), so the term is computed
-/// as a saturated η times a unit vector, never as a division that can overflow. Exactly on
-/// r = 0 the unit vector is undefined and taken as zero.
+/// |(x3 / r²) x_i| ≤ |x3| / r = |η| (equations.md, note 7). Where |η| ≤ 1/ε (tested as
+/// (ε x3)² ≤ r², no square root, no overflow) it is computed with one division; beyond that the
+/// state is numerically on the singular set (r below one rounding unit of |x3|) and η saturates at
+/// ±1/ε. Where r² is below the smallest normal number, 1/r² could overflow: the term is dropped
+/// there, as exactly at r = 0, where the law is undefined.
 template <typename Scalar>
 struct SingularTerm {
-  Scalar eta;  ///< η = x3 / r, saturated to ±eta_saturation()
-  Scalar e1;   ///< x1 / r (0 when r = 0)
-  Scalar e2;   ///< x2 / r (0 when r = 0)
+  Scalar t1;  ///< (x3 / r²) x1
+  Scalar t2;  ///< (x3 / r²) x2
 };
 
 template <typename Scalar>
 SingularTerm<Scalar> singular_term(const Scalar& x1, const Scalar& x2, const Scalar& x3) noexcept {
-  using std::abs;
   using std::sqrt;
   const Scalar r2 = x1 * x1 + x2 * x2;
-  if (!(r2 > Scalar(0))) {
-    return {Scalar(0), Scalar(0), Scalar(0)};
+  if (!(r2 >= std::numeric_limits<Scalar>::min())) {
+    return {Scalar(0), Scalar(0)};
   }
-  const Scalar r = sqrt(r2);
+  const Scalar scaled = x3 * std::numeric_limits<Scalar>::epsilon();
+  if (scaled * scaled <= r2) {
+    const Scalar q = x3 / r2;  // |q x_i| <= |x3| / r <= cap
+    return {q * x1, q * x2};
+  }
   const auto cap = eta_saturation<Scalar>();
-  // |x3| > cap * r cannot overflow: r <= sqrt(max) and cap is far below sqrt(max).
-  Scalar eta = cap;
-  if (abs(x3) <= cap * r) {
-    eta = x3 / r;
-  } else if (x3 < Scalar(0)) {
-    eta = -cap;
-  }
-  return {eta, x1 / r, x2 / r};
+  const Scalar q = (x3 > Scalar(0) ? cap : -cap) / sqrt(r2);  // η = ±cap, times x_i / r
+  return {q * x1, q * x2};
 }
 
 }  // namespace unicycle_control::detail
