@@ -64,4 +64,20 @@ inline std::vector<double> parse_triple(const std::string& flag, const std::stri
   return values;
 }
 
+/// Walks "--flag value" pairs from argv[first] on: --help / -h prints @p usage and exits 0, a
+/// flag without a value or one that @p handle does not know (returns false) is an error.
+template <typename Handler>
+void parse_flags(int argc, char** argv, int first, const char* usage, Handler&& handle) {
+  for (int i = first; i < argc; ++i) {
+    const std::string flag = argv[i];
+    if (flag == "--help" || flag == "-h") {
+      std::cout << usage;
+      std::exit(0);
+    }
+    if (i + 1 >= argc) fail("unknown flag or missing value: " + flag);
+    const std::string value = argv[++i];
+    if (!handle(flag, value)) fail("unknown flag: " + flag);
+  }
+}
+
 }  // namespace cli

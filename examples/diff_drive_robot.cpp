@@ -67,14 +67,7 @@ uc::Posed pose_of(const std::vector<double>& v) { return {v[0], v[1], v[2]}; }
 
 Options parse(int argc, char** argv) {
   Options o;
-  for (int i = 1; i < argc; ++i) {
-    const std::string flag = argv[i];
-    if (flag == "--help" || flag == "-h") {
-      std::cout << kUsage;
-      std::exit(0);
-    }
-    if (i + 1 >= argc) cli::fail("unknown flag or missing value: " + flag);
-    const std::string value = argv[++i];
+  cli::parse_flags(argc, argv, 1, kUsage, [&](const std::string& flag, const std::string& value) {
     if (flag == "--goal") {
       o.goal = pose_of(cli::parse_triple(flag, value));
     } else if (flag == "--start") {
@@ -106,9 +99,10 @@ Options parse(int argc, char** argv) {
     } else if (flag == "--csv") {
       o.csv = value;
     } else {
-      cli::fail("unknown flag: " + flag);
+      return false;
     }
-  }
+    return true;
+  });
   if (!o.goal) cli::fail("--goal x,y,theta is required");
   return o;
 }

@@ -85,15 +85,7 @@ using cli::parse_positive;
 
 Options parse(int argc, char** argv) {
   Options options;
-  for (int i = 1; i < argc; ++i) {
-    const std::string flag = argv[i];
-    if (flag == "--help" || flag == "-h") {
-      std::cout << kUsage;
-      std::exit(0);
-    }
-    if (i + 1 >= argc)
-      fail(flag == "" ? "empty argument" : "unknown flag or missing value: " + flag);
-    const std::string value = argv[++i];
+  cli::parse_flags(argc, argv, 1, kUsage, [&](const std::string& flag, const std::string& value) {
     if (flag == "--controller") {
       if (value == "kinematic") {
         options.kinds = {Kind::kKinematic};
@@ -134,9 +126,10 @@ Options parse(int argc, char** argv) {
         if (!(e > 0)) fail("--sweep: every eta_bar must be > 0");
       }
     } else {
-      fail("unknown flag: " + flag);
+      return false;
     }
-  }
+    return true;
+  });
   if (options.duration < options.dt) fail("--duration must be at least --dt");
   if (options.control_period > 0 && options.control_period < options.dt) {
     fail("--control-period must be at least --dt");

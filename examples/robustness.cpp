@@ -104,14 +104,7 @@ long parse_count(const std::string& flag, const std::string& value, double max) 
 
 Options parse(int argc, char** argv) {
   Options o;
-  for (int i = 1; i < argc; ++i) {
-    const std::string flag = argv[i];
-    if (flag == "--help" || flag == "-h") {
-      std::cout << kUsage;
-      std::exit(0);
-    }
-    if (i + 1 >= argc) cli::fail("unknown flag or missing value: " + flag);
-    const std::string value = argv[++i];
+  cli::parse_flags(argc, argv, 1, kUsage, [&](const std::string& flag, const std::string& value) {
     if (flag == "--samples") {
       o.samples = parse_count(flag, value, 1e9);
     } else if (flag == "--seed") {
@@ -145,9 +138,10 @@ Options parse(int argc, char** argv) {
     } else if (flag == "--csv") {
       o.csv = value;
     } else {
-      cli::fail("unknown flag: " + flag);
+      return false;
     }
-  }
+    return true;
+  });
   return o;
 }
 

@@ -86,14 +86,7 @@ long parse_whole(const std::string& flag, const std::string& text, double min, d
 
 RunOptions parse_run(int argc, char** argv) {
   RunOptions o;
-  for (int i = 2; i < argc; ++i) {
-    const std::string flag = argv[i];
-    if (flag == "--help" || flag == "-h") {
-      std::cout << kUsage;
-      std::exit(0);
-    }
-    if (i + 1 >= argc) cli::fail("unknown flag or missing value: " + flag);
-    const std::string value = argv[++i];
+  cli::parse_flags(argc, argv, 2, kUsage, [&](const std::string& flag, const std::string& value) {
     if (flag == "--grid") {
       const std::vector<double> g = cli::parse_triple(flag, value);
       for (double v : g) {
@@ -135,9 +128,10 @@ RunOptions parse_run(int argc, char** argv) {
         cli::fail("--progress: expected auto, on or off, got '" + value + "'");
       }
     } else {
-      cli::fail("unknown flag: " + flag);
+      return false;
     }
-  }
+    return true;
+  });
   return o;
 }
 

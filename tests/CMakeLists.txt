@@ -104,6 +104,11 @@ if(UNICYCLE_CONTROL_BUILD_EXAMPLES)
         $<TARGET_FILE:parallel_parking> ${CMAKE_CURRENT_BINARY_DIR}/parallel_parking)
     set_tests_properties(parallel_parking_example PROPERTIES
       FIXTURES_SETUP parking_csv PASS_REGULAR_EXPRESSION "all parallel_parking checks passed")
+    add_test(NAME sweep_shards_and_merge
+      COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_sweep.py
+        $<TARGET_FILE:sweep> ${CMAKE_CURRENT_BINARY_DIR}/sweep)
+    set_tests_properties(sweep_shards_and_merge PROPERTIES
+      PASS_REGULAR_EXPRESSION "all sweep checks passed")
   endif()
   # The figures need Debian's python3-matplotlib (README's quick start installs it).
   find_program(UNICYCLE_CONTROL_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
