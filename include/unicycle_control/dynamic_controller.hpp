@@ -4,6 +4,7 @@
 #pragma once
 
 #include "unicycle_control/control_output.hpp"
+#include "unicycle_control/detail/inline.hpp"
 #include "unicycle_control/detail/power_form_maps.hpp"
 #include "unicycle_control/dynamic_laws.hpp"
 #include "unicycle_control/dynamic_model.hpp"
@@ -47,20 +48,20 @@ class DynamicController {
              DynamicSingularityLaw<Scalar>(params.singularity), params.eta_bar) {}
 
   /// @brief The active law (the paper's memoryless η rule) and its (F, N) at @p state.
-  ControlOutput<Input> compute(const State& state) const noexcept {
+  UNICYCLE_CONTROL_INLINE ControlOutput<Input> compute(const State& state) const noexcept {
     return compute_at_threshold(state, law_.eta_bar());
   }
 
   /// @brief As compute(state), with hysteresis: leaving the invariant law takes |η| ≥ η̄ + h.
   /// @param previous the law active before this call
   /// @param hysteresis h ≥ 0 (0: the paper's rule)
-  ControlOutput<Input> compute(const State& state, Law previous,
-                               const Scalar& hysteresis) const noexcept {
+  UNICYCLE_CONTROL_INLINE ControlOutput<Input> compute(const State& state, Law previous,
+                                                       const Scalar& hysteresis) const noexcept {
     return compute_at_threshold(state, law_.threshold(previous, hysteresis));
   }
 
   /// @brief (F, N) of the given @p law at @p state (for holding a law over an integration step).
-  Input command(const State& state, Law law) const noexcept {
+  UNICYCLE_CONTROL_INLINE Input command(const State& state, Law law) const noexcept {
     const PowerForm<Scalar> z = to_power_form(state.template head<3>());
     const DoubleIntegratorState<Scalar> rho = detail::double_integrator_from_power_form(z, state);
     return detail::wrench_from_integrator_input(z, state, law_.evaluate(law, rho), params_.model);
@@ -78,8 +79,8 @@ class DynamicController {
   const Switched& switched_law() const noexcept { return law_; }
 
  private:
-  ControlOutput<Input> compute_at_threshold(const State& state,
-                                            const Scalar& threshold) const noexcept {
+  UNICYCLE_CONTROL_INLINE ControlOutput<Input> compute_at_threshold(
+      const State& state, const Scalar& threshold) const noexcept {
     const PowerForm<Scalar> z = to_power_form(state.template head<3>());
     const DoubleIntegratorState<Scalar> rho = detail::double_integrator_from_power_form(z, state);
     const Law law = unicycle_control::select_law(rho, threshold);

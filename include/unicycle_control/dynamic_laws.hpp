@@ -3,6 +3,7 @@
 /// invariant-manifold law (8) and the singularity law (9).
 #pragma once
 
+#include "unicycle_control/detail/inline.hpp"
 #include "unicycle_control/detail/numeric.hpp"
 #include "unicycle_control/detail/validation.hpp"
 #include "unicycle_control/state.hpp"
@@ -60,7 +61,7 @@ class DynamicInvariantLaw {
 
   /// @param rho (x1, x2, x3, ẋ1, ẋ2)
   /// @return (u1, u2)
-  Input operator()(const State& rho) const noexcept {
+  UNICYCLE_CONTROL_INLINE Input operator()(const State& rho) const noexcept {
     const detail::SingularTerm<Scalar> s = detail::singular_term(rho[0], rho[1], rho[2]);
     return Input(-gains_.k1 * rho[0] - gains_.k2 * rho[3] + gains_.k3 * s.t2,
                  -gains_.k1 * rho[1] - gains_.k2 * rho[4] - gains_.k3 * s.t1);
@@ -88,7 +89,7 @@ class DynamicSingularityLaw {
 
   /// @param rho (x1, x2, x3, ẋ1, ẋ2)
   /// @return (u1, u2)
-  Input operator()(const State& rho) const noexcept {
+  UNICYCLE_CONTROL_INLINE Input operator()(const State& rho) const noexcept {
     return Input(gains_.ks2 * rho[3] + gains_.ks1 * rho[0] + gains_.kd,
                  gains_.ks2 * rho[4] + gains_.ks1 * rho[1] + gains_.kd);
   }

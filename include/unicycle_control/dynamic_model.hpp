@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cmath>
+#include "unicycle_control/detail/inline.hpp"
 
 #include "unicycle_control/detail/validation.hpp"
 #include "unicycle_control/state.hpp"
@@ -38,7 +39,7 @@ class DynamicModel {
   /// @brief The state derivative for pushing force F and steering torque N.
   /// @param state (x, y, θ, v, ω)
   /// @param input (F [N], N [N m])
-  State derivative(const State& state, const Input& input) const {
+  UNICYCLE_CONTROL_INLINE State derivative(const State& state, const Input& input) const {
     using std::cos;
     using std::sin;
     const Scalar theta = state[state_index::kTheta];

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "unicycle_control/control_output.hpp"
+#include "unicycle_control/detail/inline.hpp"
 #include "unicycle_control/detail/power_form_maps.hpp"
 #include "unicycle_control/input_limits.hpp"
 #include "unicycle_control/kinematic_laws.hpp"
@@ -44,20 +45,20 @@ class KinematicController {
              KinematicSingularityLaw<Scalar>(params.singularity), params.eta_bar) {}
 
   /// @brief The active law (the paper's memoryless η rule) and its (v, ω) at @p pose.
-  ControlOutput<Input> compute(const State& pose) const noexcept {
+  UNICYCLE_CONTROL_INLINE ControlOutput<Input> compute(const State& pose) const noexcept {
     return compute_at_threshold(pose, law_.eta_bar());
   }
 
   /// @brief As compute(pose), with hysteresis: leaving the invariant law takes |η| ≥ η̄ + h.
   /// @param previous the law active before this call
   /// @param hysteresis h ≥ 0 (0: the paper's rule)
-  ControlOutput<Input> compute(const State& pose, Law previous,
-                               const Scalar& hysteresis) const noexcept {
+  UNICYCLE_CONTROL_INLINE ControlOutput<Input> compute(const State& pose, Law previous,
+                                                       const Scalar& hysteresis) const noexcept {
     return compute_at_threshold(pose, law_.threshold(previous, hysteresis));
   }
 
   /// @brief (v, ω) of the given @p law at @p pose (for holding a law over an integration step).
-  Input command(const State& pose, Law law) const noexcept {
+  UNICYCLE_CONTROL_INLINE Input command(const State& pose, Law law) const noexcept {
     const PowerForm<Scalar> z = to_power_form(pose);
     return detail::velocity_from_integrator_input(
         z, law_.evaluate(law, detail::integrator_from_power_form(z)));
@@ -73,8 +74,8 @@ class KinematicController {
   const Switched& switched_law() const noexcept { return law_; }
 
  private:
-  ControlOutput<Input> compute_at_threshold(const State& pose,
-                                            const Scalar& threshold) const noexcept {
+  UNICYCLE_CONTROL_INLINE ControlOutput<Input> compute_at_threshold(
+      const State& pose, const Scalar& threshold) const noexcept {
     const PowerForm<Scalar> z = to_power_form(pose);
     const IntegratorState<Scalar> x = detail::integrator_from_power_form(z);
     const Law law = unicycle_control::select_law(x, threshold);

@@ -3,6 +3,7 @@
 /// law (6) and the singularity law (7).
 #pragma once
 
+#include "unicycle_control/detail/inline.hpp"
 #include "unicycle_control/detail/numeric.hpp"
 #include "unicycle_control/detail/validation.hpp"
 #include "unicycle_control/state.hpp"
@@ -57,7 +58,7 @@ class KinematicInvariantLaw {
 
   /// @param x (x1, x2, x3)
   /// @return (u1, u2)
-  Input operator()(const State& x) const noexcept {
+  UNICYCLE_CONTROL_INLINE Input operator()(const State& x) const noexcept {
     const detail::SingularTerm<Scalar> s = detail::singular_term(x[0], x[1], x[2]);
     return Input(-gains_.k1 * x[0] + gains_.k2 * s.t2, -gains_.k1 * x[1] - gains_.k2 * s.t1);
   }
@@ -82,7 +83,7 @@ class KinematicSingularityLaw {
 
   /// @param x (x1, x2, x3)
   /// @return (u1, u2)
-  Input operator()(const State& x) const noexcept {
+  UNICYCLE_CONTROL_INLINE Input operator()(const State& x) const noexcept {
     return Input(gains_.ks * x[0] + gains_.kp, gains_.ks * x[1] + gains_.kp);
   }
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cmath>
+#include "unicycle_control/detail/inline.hpp"
 
 #include "unicycle_control/state.hpp"
 
@@ -18,7 +19,7 @@ class KinematicModel {
   /// @brief The pose derivative for forward speed v and turning rate ω.
   /// @param pose (x, y, θ)
   /// @param input (v [m/s], ω [rad/s])
-  State derivative(const State& pose, const Input& input) const {
+  UNICYCLE_CONTROL_INLINE State derivative(const State& pose, const Input& input) const {
     using std::cos;
     using std::sin;
     const Scalar theta = pose[state_index::kTheta];

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <type_traits>
 #include <vector>
+#include "unicycle_control/detail/inline.hpp"
 
 #include "unicycle_control/control_output.hpp"
 #include "unicycle_control/detail/validation.hpp"
@@ -76,7 +77,7 @@ struct StepResult {
 /// @param model provides `derivative(state, input)`
 /// @param controller provides `compute(state)` and `command(state, law)`
 template <typename Model, typename Controller>
-StepResult<typename Model::State, typename Model::Input> closed_loop_step(
+UNICYCLE_CONTROL_INLINE StepResult<typename Model::State, typename Model::Input> closed_loop_step(
     const Model& model, const Controller& controller, const typename Model::State& state,
     const typename Model::State::Scalar& t, const typename Model::State::Scalar& dt) {
   using State = typename Model::State;

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <limits>
+#include "unicycle_control/detail/inline.hpp"
 
 #include <Eigen/Core>
 
@@ -43,7 +44,8 @@ typename Derived::Scalar singularity_measure(const Eigen::MatrixBase<Derived>& x
 /// @param x (x1, x2, x3) or ρ = (x1, x2, x3, ẋ1, ẋ2)
 /// @param eta_bar the threshold η̄ > 0
 template <typename Derived>
-Law select_law(const Eigen::MatrixBase<Derived>& x, const typename Derived::Scalar& eta_bar) {
+UNICYCLE_CONTROL_INLINE Law select_law(const Eigen::MatrixBase<Derived>& x,
+                                       const typename Derived::Scalar& eta_bar) {
   using Scalar = typename Derived::Scalar;
   using std::abs;
   using std::sqrt;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <type_traits>
+#include "unicycle_control/detail/inline.hpp"
 
 #include "unicycle_control/detail/validation.hpp"
 #include "unicycle_control/singularity_measure.hpp"
@@ -36,7 +37,9 @@ class SwitchedLaw {
   }
 
   /// @brief The law the paper's rule selects at @p x (see select_law()).
-  Law select(const State& x) const noexcept { return select_law(x, eta_bar_); }
+  UNICYCLE_CONTROL_INLINE Law select(const State& x) const noexcept {
+    return select_law(x, eta_bar_);
+  }
 
   /// @brief The threshold on |η| for leaving @p previous: η̄ + h out of the invariant law,
   /// η̄ out of the singularity law (h = 0 is the paper's memoryless rule).
@@ -45,7 +48,7 @@ class SwitchedLaw {
   }
 
   /// @brief The output of the given @p law at @p x.
-  Input evaluate(Law law, const State& x) const noexcept {
+  UNICYCLE_CONTROL_INLINE Input evaluate(Law law, const State& x) const noexcept {
     return law == Law::kInvariant ? invariant_(x) : singularity_(x);
   }
 

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cmath>
+#include "unicycle_control/detail/inline.hpp"
 
 #include "unicycle_control/detail/power_form_maps.hpp"
 #include "unicycle_control/dynamic_model.hpp"
@@ -17,7 +18,8 @@ namespace unicycle_control {
 
 /// @brief Eq. (2): z1 = θ, z2 = x cos θ + y sin θ, z3 = x sin θ − y cos θ.
 template <typename Derived>
-PowerForm<typename Derived::Scalar> to_power_form(const Eigen::MatrixBase<Derived>& pose) {
+UNICYCLE_CONTROL_INLINE PowerForm<typename Derived::Scalar> to_power_form(
+    const Eigen::MatrixBase<Derived>& pose) {
   using Scalar = typename Derived::Scalar;
   using std::cos;
   using std::sin;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <optional>
+#include "unicycle_control/detail/inline.hpp"
 
 #include "unicycle_control/control_output.hpp"
 #include "unicycle_control/detail/validation.hpp"
@@ -47,21 +48,21 @@ class TrackedKinematicController {
       : params_((params.validate(), params)), kinematic_(params.controller) {}
 
   /// @brief The active law and the tracking (F, N) at @p state.
-  ControlOutput<Input> compute(const State& state) const noexcept {
+  UNICYCLE_CONTROL_INLINE ControlOutput<Input> compute(const State& state) const noexcept {
     const ControlOutput<Velocity<Scalar>> reference = kinematic_.compute(state.template head<3>());
     return {track(state, reference.input), reference.law};
   }
 
   /// @brief As compute(state), with hysteresis on the kinematic controller's η switch.
-  ControlOutput<Input> compute(const State& state, Law previous,
-                               const Scalar& hysteresis) const noexcept {
+  UNICYCLE_CONTROL_INLINE ControlOutput<Input> compute(const State& state, Law previous,
+                                                       const Scalar& hysteresis) const noexcept {
     const ControlOutput<Velocity<Scalar>> reference =
         kinematic_.compute(state.template head<3>(), previous, hysteresis);
     return {track(state, reference.input), reference.law};
   }
 
   /// @brief The tracking (F, N) of the given @p law's (v, ω) at @p state.
-  Input command(const State& state, Law law) const noexcept {
+  UNICYCLE_CONTROL_INLINE Input command(const State& state, Law law) const noexcept {
     return track(state, kinematic_.command(state.template head<3>(), law));
   }
 
@@ -72,7 +73,8 @@ class TrackedKinematicController {
   const KinematicController<Scalar>& kinematic() const noexcept { return kinematic_; }
 
  private:
-  Input track(const State& state, const Velocity<Scalar>& reference) const noexcept {
+  UNICYCLE_CONTROL_INLINE Input track(const State& state,
+                                      const Velocity<Scalar>& reference) const noexcept {
     const Input wrench(
         params_.force_gain * (reference[input_index::kLinear] - state[state_index::kV]),
         params_.torque_gain * (reference[input_index::kAngular] - state[state_index::kOmega]));

@@ -7,6 +7,7 @@
 #include <cstring>
 #include <limits>
 #include <type_traits>
+#include "unicycle_control/detail/inline.hpp"
 
 namespace unicycle_control::detail {
 
@@ -69,7 +70,8 @@ struct SingularTerm {
 };
 
 template <typename Scalar>
-SingularTerm<Scalar> singular_term(const Scalar& x1, const Scalar& x2, const Scalar& x3) noexcept {
+UNICYCLE_CONTROL_INLINE SingularTerm<Scalar> singular_term(const Scalar& x1, const Scalar& x2,
+                                                           const Scalar& x3) noexcept {
   using std::sqrt;
   const Scalar r2 = x1 * x1 + x2 * x2;
   if (!(r2 >= std::numeric_limits<Scalar>::min())) {
