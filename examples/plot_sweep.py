@@ -33,7 +33,7 @@ def main():
     xs = sorted({k[0] for k in cells})
     ys = sorted({k[1] for k in cells})
     grid = len(xs) * len(ys) == len(cells)
-    fig, axes = plt.subplots(1, 2, figsize=(11, 4.6))
+    fig, axes = plt.subplots(1, 2, figsize=(11, 5.2))
     settle_cmap = plt.get_cmap("viridis").copy()
     settle_cmap.set_bad("lightgrey")
     for ax, index, label, cmap in ((axes[0], 0, "settling time [s]", settle_cmap),
@@ -62,7 +62,7 @@ def main():
     reached = sum(1 for r in rows if r["reached"] == "1")
     title = sys.argv[3] if len(sys.argv) == 4 else "sweep"
     fig.suptitle(f"{title}: {len(rows)} runs, {reached} reached the goal (1 cm, 1°)")
-    fig.tight_layout()
+    fig.tight_layout(rect=(0, 0, 1, 0.95))
     fig.savefig(sys.argv[2], dpi=110)
     print(f"wrote {sys.argv[2]}")
 
