@@ -209,7 +209,7 @@ Result run_one(const Options& o, Scenario scenario, const typename Controller::P
       return model.derivative(s, applied);
     };
     for (long j = 0; j < substeps; ++j)
-      state = uc::rk4_step(rhs, t + j * kPhysicsDt, state, kPhysicsDt);
+      state = uc::rk4_step(rhs, t + static_cast<double>(j) * kPhysicsDt, state, kPhysicsDt);
   }
   result.final_distance = state.head<2>().norm();
   result.final_heading = std::abs(uc::wrap_angle(state[2]));

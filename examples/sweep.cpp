@@ -285,7 +285,12 @@ int merge(int argc, char** argv) {
     }
     while (std::getline(in, line)) {
       if (line.empty()) continue;
-      rows.emplace_back(std::stol(line.substr(0, line.find(','))), line);
+      std::size_t used = 0;
+      const std::string index = line.substr(0, line.find(','));
+      const long k = std::stol(index, &used);
+      if (used != index.size() || k < 0)
+        cli::fail("merge: bad index '" + index + "' in " + argv[i]);
+      rows.emplace_back(k, line);
     }
   }
   std::sort(rows.begin(), rows.end());
@@ -313,7 +318,11 @@ int main(int argc, char** argv) {
   }
   if (argc < 2) cli::fail("expected a command: run or merge");
   const std::string command = argv[1];
-  if (command == "run") return run(parse_run(argc, argv));
-  if (command == "merge") return merge(argc, argv);
+  try {
+    if (command == "run") return run(parse_run(argc, argv));
+    if (command == "merge") return merge(argc, argv);
+  } catch (const std::exception& e) {  // e.g. a malformed row given to merge
+    cli::fail(command + ": " + e.what());
+  }
   cli::fail("unknown command '" + command + "' (expected run or merge)");
 }

@@ -16,7 +16,7 @@ namespace unicycle_control {
 template <typename Scalar>
 Scalar wrap_angle(const Scalar& angle) noexcept {
   using std::remainder;
-  const Scalar pi = Scalar(EIGEN_PI);
+  const auto pi = Scalar(EIGEN_PI);
   const Scalar wrapped = remainder(angle, Scalar(2) * pi);  // in [−π, π]
   return wrapped <= -pi ? wrapped + Scalar(2) * pi : wrapped;
 }

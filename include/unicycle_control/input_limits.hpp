@@ -58,7 +58,7 @@ Eigen::Matrix<Scalar, 2, 1> limit_pair(const Eigen::Matrix<Scalar, 2, 1>& input,
   if (mode == LimitMode::kClamp) {
     return {std::clamp(a, -max_a, max_a), std::clamp(b, -max_b, max_b)};
   }
-  Scalar scale = Scalar(1);
+  auto scale = Scalar(1);
   if (abs(a) > max_a) scale = max_a / abs(a);
   if (abs(b) * scale > max_b) scale = max_b / abs(b);
   // ±Inf inputs: scale is 0 there; clamp the product so Inf * 0 never appears.
