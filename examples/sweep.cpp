@@ -285,11 +285,17 @@ int merge(int argc, char** argv) {
     }
     while (std::getline(in, line)) {
       if (line.empty()) continue;
-      std::size_t used = 0;
       const std::string index = line.substr(0, line.find(','));
-      const long k = std::stol(index, &used);
-      if (used != index.size() || k < 0)
+      std::size_t used = 0;
+      long k = -1;
+      try {
+        k = std::stol(index, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used == 0 || used != index.size() || k < 0) {
         cli::fail("merge: bad index '" + index + "' in " + argv[i]);
+      }
       rows.emplace_back(k, line);
     }
   }
