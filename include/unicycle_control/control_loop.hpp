@@ -119,8 +119,6 @@ class ControlLoop {
 
   /// @brief One control period: the command for the measured state at time @p t [s].
   Output update(const Scalar& t, const State& measured) noexcept {
-    using std::abs;
-    using std::sqrt;
     if (!detail::is_finite(t) || !all_finite(measured)) {
       command_.setZero();
       status_ = LoopStatus::kInvalidMeasurement;
