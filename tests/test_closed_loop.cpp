@@ -220,8 +220,8 @@ TEST_CASE("dynamic robot simulation obeys the double integrator 5", "[closed_loo
   CHECK(max_err < 1e-8);
 }
 
-TEMPLATE_TEST_CASE("float and double parking runs agree", "[closed_loop]", float, double) {
-  // Both instantiations run the dynamic parking manoeuvre to the origin with one switch.
+TEMPLATE_TEST_CASE("float and double both park with one switch", "[closed_loop]", float, double) {
+  // Each instantiation runs the dynamic parking manoeuvre to the origin with one switch.
   using S = TestType;
   DynamicState<S> start;
   start << S(0), S(2), S(0), S(0), S(0);
