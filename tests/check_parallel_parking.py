@@ -6,20 +6,9 @@ usage: check_parallel_parking.py PATH_TO_parallel_parking WORK_DIR
 import csv
 import math
 import os
-import subprocess
 import sys
 
-failures = []
-
-
-def check(condition, message):
-    if not condition:
-        failures.append(message)
-        print("FAILED:", message)
-
-
-def run(binary, *args):
-    return subprocess.run([binary, *args], capture_output=True, text=True, timeout=300)
+from checklib import check, failures, run
 
 
 def read_runs(path):

@@ -4,20 +4,9 @@ any thread count; merge rejects missing and duplicated indices; bad flags exit 2
 usage: check_sweep.py PATH_TO_sweep WORK_DIR
 """
 import os
-import subprocess
 import sys
 
-failures = []
-
-
-def check(condition, message):
-    if not condition:
-        failures.append(message)
-        print("FAILED:", message)
-
-
-def run(binary, *args):
-    return subprocess.run([binary, *args], capture_output=True, text=True, timeout=300)
+from checklib import check, failures, run
 
 
 def main():
