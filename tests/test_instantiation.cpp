@@ -28,6 +28,7 @@ namespace unicycle_control {
   template struct VelocityLimits<S>;                                                \
   template struct DifferentialDriveParams<S>;                                       \
   template class DifferentialDrive<S>;                                              \
+  template class GoalFrame<S>;                                                      \
   template struct GoalTolerance<S>;                                                 \
   template struct ControlLoopParams<S>;                                             \
   template class ControlLoop<KinematicController<S>>;                               \

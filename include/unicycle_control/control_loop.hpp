@@ -102,7 +102,7 @@ class ControlLoop {
   /// @return false, leaving the goal unchanged, if @p goal is not finite.
   bool set_goal(const Pose<Scalar>& goal) noexcept {
     if (!all_finite(goal)) return false;
-    goal_ = goal;
+    goal_ = GoalFrame<Scalar>(goal);
     reset();
     return true;
   }
@@ -124,7 +124,7 @@ class ControlLoop {
       status_ = LoopStatus::kInvalidMeasurement;
       return {command_, law_, status_};
     }
-    State relative = to_goal_frame(measured, goal_);
+    State relative = goal_.relative(measured);  // goal heading's sin/cos computed at set_goal
     const Scalar theta = measured[state_index::kTheta];
     if (!started_) {
       heading_ = relative[state_index::kTheta];  // wrapped by to_goal_frame
@@ -166,7 +166,7 @@ class ControlLoop {
   long switch_count() const noexcept { return log_.count(); }
   /// @brief Times of the most recent switches.
   const SwitchLog<Scalar>& switch_log() const noexcept { return log_; }
-  const Pose<Scalar>& goal() const noexcept { return goal_; }
+  const Pose<Scalar>& goal() const noexcept { return goal_.goal(); }
   const Controller& controller() const noexcept { return controller_; }
   const ControlLoopParams<Scalar>& params() const noexcept { return params_; }
 
@@ -196,7 +196,7 @@ class ControlLoop {
   Controller controller_;
   ControlLoopParams<Scalar> params_;
   std::optional<Limits> limits_;
-  Pose<Scalar> goal_ = Pose<Scalar>::Zero();
+  GoalFrame<Scalar> goal_;
   bool started_ = false;
   bool reached_ = false;
   Law law_ = Law::kSingularity;
