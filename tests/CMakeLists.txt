@@ -11,6 +11,7 @@ add_executable(unicycle_control_tests
   test_laws.cpp
   test_rk4.cpp
   test_closed_loop.cpp
+  test_heading_trig.cpp
   test_validation.cpp
   test_real_robot.cpp
   test_instantiation.cpp)

@@ -8,6 +8,7 @@
 #include "unicycle_control/detail/power_form_maps.hpp"
 #include "unicycle_control/dynamic_laws.hpp"
 #include "unicycle_control/dynamic_model.hpp"
+#include "unicycle_control/heading_trig.hpp"
 #include "unicycle_control/input_limits.hpp"
 #include "unicycle_control/switched_law.hpp"
 #include "unicycle_control/transforms.hpp"
@@ -49,7 +50,15 @@ class DynamicController {
 
   /// @brief The active law (the paper's memoryless η rule) and its (F, N) at @p state.
   UNICYCLE_CONTROL_INLINE ControlOutput<Input> compute(const State& state) const noexcept {
-    return compute_at_threshold(state, law_.eta_bar());
+    return compute(state, heading_of(state));
+  }
+
+  /// @brief As compute(state), with sin θ and cos θ supplied by the caller (an integrator that
+  /// shares them with the model).
+  /// @param heading θ = state's θ with its sine and cosine
+  UNICYCLE_CONTROL_INLINE ControlOutput<Input> compute(
+      const State& state, const HeadingTrig<Scalar>& heading) const noexcept {
+    return compute_at_threshold(state, law_.eta_bar(), heading);
   }
 
   /// @brief As compute(state), with hysteresis: leaving the invariant law takes |η| ≥ η̄ + h.
@@ -57,12 +66,19 @@ class DynamicController {
   /// @param hysteresis h ≥ 0 (0: the paper's rule)
   UNICYCLE_CONTROL_INLINE ControlOutput<Input> compute(const State& state, Law previous,
                                                        const Scalar& hysteresis) const noexcept {
-    return compute_at_threshold(state, law_.threshold(previous, hysteresis));
+    return compute_at_threshold(state, law_.threshold(previous, hysteresis), heading_of(state));
   }
 
   /// @brief (F, N) of the given @p law at @p state (for holding a law over an integration step).
   UNICYCLE_CONTROL_INLINE Input command(const State& state, Law law) const noexcept {
-    const PowerForm<Scalar> z = to_power_form(state.template head<3>());
+    return command(state, law, heading_of(state));
+  }
+
+  /// @brief As command(state, law), with sin θ and cos θ supplied by the caller.
+  /// @param heading θ = state's θ with its sine and cosine
+  UNICYCLE_CONTROL_INLINE Input command(const State& state, Law law,
+                                        const HeadingTrig<Scalar>& heading) const noexcept {
+    const PowerForm<Scalar> z = to_power_form(state.template head<3>(), heading);
     const DoubleIntegratorState<Scalar> rho = detail::double_integrator_from_power_form(z, state);
     return detail::wrench_from_integrator_input(z, state, law_.evaluate(law, rho), params_.model);
   }
@@ -79,9 +95,14 @@ class DynamicController {
   const Switched& switched_law() const noexcept { return law_; }
 
  private:
+  UNICYCLE_CONTROL_INLINE static HeadingTrig<Scalar> heading_of(const State& state) {
+    return HeadingTrig<Scalar>::of(state[state_index::kTheta]);
+  }
+
   UNICYCLE_CONTROL_INLINE ControlOutput<Input> compute_at_threshold(
-      const State& state, const Scalar& threshold) const noexcept {
-    const PowerForm<Scalar> z = to_power_form(state.template head<3>());
+      const State& state, const Scalar& threshold,
+      const HeadingTrig<Scalar>& heading) const noexcept {
+    const PowerForm<Scalar> z = to_power_form(state.template head<3>(), heading);
     const DoubleIntegratorState<Scalar> rho = detail::double_integrator_from_power_form(z, state);
     const Law law = unicycle_control::select_law(rho, threshold);
     return {detail::wrench_from_integrator_input(z, state, law_.evaluate(law, rho), params_.model),

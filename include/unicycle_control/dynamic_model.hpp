@@ -6,6 +6,7 @@
 #include "unicycle_control/detail/inline.hpp"
 
 #include "unicycle_control/detail/validation.hpp"
+#include "unicycle_control/heading_trig.hpp"
 #include "unicycle_control/state.hpp"
 #include "unicycle_control/table1.hpp"
 
@@ -40,12 +41,16 @@ class DynamicModel {
   /// @param state (x, y, θ, v, ω)
   /// @param input (F [N], N [N m])
   UNICYCLE_CONTROL_INLINE State derivative(const State& state, const Input& input) const {
-    using std::cos;
-    using std::sin;
-    const Scalar theta = state[state_index::kTheta];
+    return derivative(state, input, HeadingTrig<Scalar>::of(state[state_index::kTheta]));
+  }
+
+  /// @brief As derivative(state, input), with sin θ and cos θ supplied by the caller.
+  /// @param heading θ = state's θ with its sine and cosine
+  UNICYCLE_CONTROL_INLINE State derivative(const State& state, const Input& input,
+                                           const HeadingTrig<Scalar>& heading) const {
     const Scalar v = state[state_index::kV];
     State dot;
-    dot << v * cos(theta), v * sin(theta), state[state_index::kOmega],
+    dot << v * heading.cos_theta, v * heading.sin_theta, state[state_index::kOmega],
         input[input_index::kLinear] / params_.mass, input[input_index::kAngular] / params_.inertia;
     return dot;
   }

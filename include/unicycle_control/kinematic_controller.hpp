@@ -6,6 +6,7 @@
 #include "unicycle_control/control_output.hpp"
 #include "unicycle_control/detail/inline.hpp"
 #include "unicycle_control/detail/power_form_maps.hpp"
+#include "unicycle_control/heading_trig.hpp"
 #include "unicycle_control/input_limits.hpp"
 #include "unicycle_control/kinematic_laws.hpp"
 #include "unicycle_control/switched_law.hpp"
@@ -46,7 +47,15 @@ class KinematicController {
 
   /// @brief The active law (the paper's memoryless η rule) and its (v, ω) at @p pose.
   UNICYCLE_CONTROL_INLINE ControlOutput<Input> compute(const State& pose) const noexcept {
-    return compute_at_threshold(pose, law_.eta_bar());
+    return compute(pose, heading_of(pose));
+  }
+
+  /// @brief As compute(pose), with sin θ and cos θ supplied by the caller (an integrator that
+  /// shares them with the model).
+  /// @param heading θ = pose's θ with its sine and cosine
+  UNICYCLE_CONTROL_INLINE ControlOutput<Input> compute(
+      const State& pose, const HeadingTrig<Scalar>& heading) const noexcept {
+    return compute_at_threshold(pose, law_.eta_bar(), heading);
   }
 
   /// @brief As compute(pose), with hysteresis: leaving the invariant law takes |η| ≥ η̄ + h.
@@ -54,12 +63,19 @@ class KinematicController {
   /// @param hysteresis h ≥ 0 (0: the paper's rule)
   UNICYCLE_CONTROL_INLINE ControlOutput<Input> compute(const State& pose, Law previous,
                                                        const Scalar& hysteresis) const noexcept {
-    return compute_at_threshold(pose, law_.threshold(previous, hysteresis));
+    return compute_at_threshold(pose, law_.threshold(previous, hysteresis), heading_of(pose));
   }
 
   /// @brief (v, ω) of the given @p law at @p pose (for holding a law over an integration step).
   UNICYCLE_CONTROL_INLINE Input command(const State& pose, Law law) const noexcept {
-    const PowerForm<Scalar> z = to_power_form(pose);
+    return command(pose, law, heading_of(pose));
+  }
+
+  /// @brief As command(pose, law), with sin θ and cos θ supplied by the caller.
+  /// @param heading θ = pose's θ with its sine and cosine
+  UNICYCLE_CONTROL_INLINE Input command(const State& pose, Law law,
+                                        const HeadingTrig<Scalar>& heading) const noexcept {
+    const PowerForm<Scalar> z = to_power_form(pose, heading);
     return detail::velocity_from_integrator_input(
         z, law_.evaluate(law, detail::integrator_from_power_form(z)));
   }
@@ -74,9 +90,14 @@ class KinematicController {
   const Switched& switched_law() const noexcept { return law_; }
 
  private:
+  UNICYCLE_CONTROL_INLINE static HeadingTrig<Scalar> heading_of(const State& pose) {
+    return HeadingTrig<Scalar>::of(pose[state_index::kTheta]);
+  }
+
   UNICYCLE_CONTROL_INLINE ControlOutput<Input> compute_at_threshold(
-      const State& pose, const Scalar& threshold) const noexcept {
-    const PowerForm<Scalar> z = to_power_form(pose);
+      const State& pose, const Scalar& threshold,
+      const HeadingTrig<Scalar>& heading) const noexcept {
+    const PowerForm<Scalar> z = to_power_form(pose, heading);
     const IntegratorState<Scalar> x = detail::integrator_from_power_form(z);
     const Law law = unicycle_control::select_law(x, threshold);
     return {detail::velocity_from_integrator_input(z, law_.evaluate(law, x)), law};

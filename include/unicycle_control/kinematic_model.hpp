@@ -2,9 +2,8 @@
 /// @brief The kinematic unicycle, eq. (1a): state (x, y, θ), inputs (v, ω).
 #pragma once
 
-#include <cmath>
 #include "unicycle_control/detail/inline.hpp"
-
+#include "unicycle_control/heading_trig.hpp"
 #include "unicycle_control/state.hpp"
 
 namespace unicycle_control {
@@ -20,12 +19,17 @@ class KinematicModel {
   /// @param pose (x, y, θ)
   /// @param input (v [m/s], ω [rad/s])
   UNICYCLE_CONTROL_INLINE State derivative(const State& pose, const Input& input) const {
-    using std::cos;
-    using std::sin;
-    const Scalar theta = pose[state_index::kTheta];
+    return derivative(pose, input, HeadingTrig<Scalar>::of(pose[state_index::kTheta]));
+  }
+
+  /// @brief As derivative(pose, input), with sin θ and cos θ supplied by the caller.
+  /// @param heading θ = pose's θ with its sine and cosine (the derivative needs nothing else of
+  /// the pose)
+  UNICYCLE_CONTROL_INLINE State derivative(const State& /*pose*/, const Input& input,
+                                           const HeadingTrig<Scalar>& heading) const {
     const Scalar v = input[input_index::kLinear];
     State dot;
-    dot << v * cos(theta), v * sin(theta), input[input_index::kAngular];
+    dot << v * heading.cos_theta, v * heading.sin_theta, input[input_index::kAngular];
     return dot;
   }
 };

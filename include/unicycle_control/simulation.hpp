@@ -5,11 +5,14 @@
 
 #include <cmath>
 #include <type_traits>
+#include <utility>
 #include <vector>
 #include "unicycle_control/detail/inline.hpp"
 
 #include "unicycle_control/control_output.hpp"
+#include "unicycle_control/detail/closed_loop_rhs.hpp"
 #include "unicycle_control/detail/validation.hpp"
+#include "unicycle_control/heading_trig.hpp"
 #include "unicycle_control/rk4.hpp"
 #include "unicycle_control/state.hpp"
 
@@ -73,7 +76,9 @@ struct StepResult {
 /// (evaluated continuously at each RK4 stage) is held for the step.
 ///
 /// Holding the discrete mode over a step keeps the right-hand side smooth within it, so the
-/// step stays fourth-order away from switches. Allocates nothing.
+/// step stays fourth-order away from switches. Where the model and the controller also take a
+/// HeadingTrig (the library's do), sin θ and cos θ are computed once per step and carried to the
+/// other three stages by HeadingTrig::near(). Allocates nothing.
 /// @param model provides `derivative(state, input)`
 /// @param controller provides `compute(state)` and `command(state, law)`
 template <typename Model, typename Controller>
@@ -85,12 +90,19 @@ UNICYCLE_CONTROL_INLINE StepResult<typename Model::State, typename Model::Input>
                 "closed_loop_step: the controller must act on the model's state type");
   static_assert(std::is_same_v<typename Model::Input, typename Controller::Input>,
                 "closed_loop_step: the controller must command the model's input type");
-  const ControlOutput<typename Model::Input> output = controller.compute(state);
-  const auto rhs = [&](const typename State::Scalar& /*t*/, const State& s) -> State {
-    return model.derivative(s, controller.command(s, output.law));
-  };
-  const State k1 = model.derivative(state, output.input);
-  return {rk4_step(rhs, t, state, dt, k1), output};
+  if constexpr (detail::shares_heading<Model, Controller>::value) {
+    const auto first = HeadingTrig<typename State::Scalar>::of(state[state_index::kTheta]);
+    const ControlOutput<typename Model::Input> output = controller.compute(state, first);
+    const detail::HeldLawSharedHeadingRhs<Model, Controller> rhs{model, controller, output.law,
+                                                                 first};
+    const State k1 = model.derivative(state, output.input, first);
+    return {rk4_step(rhs, t, state, dt, k1), output};
+  } else {
+    const ControlOutput<typename Model::Input> output = controller.compute(state);
+    const detail::HeldLawRhs<Model, Controller> rhs{model, controller, output.law};
+    const State k1 = model.derivative(state, output.input);
+    return {rk4_step(rhs, t, state, dt, k1), output};
+  }
 }
 
 /// @brief Simulates @p controller on @p model from @p initial for options.duration seconds.

@@ -12,23 +12,33 @@
 
 #include "unicycle_control/detail/power_form_maps.hpp"
 #include "unicycle_control/dynamic_model.hpp"
+#include "unicycle_control/heading_trig.hpp"
 #include "unicycle_control/state.hpp"
 
 namespace unicycle_control {
 
+/// @brief Eq. (2) with sin θ and cos θ supplied: z1 = θ, z2 = x cos θ + y sin θ,
+/// z3 = x sin θ − y cos θ.
+/// @param pose (x, y, θ), or any vector whose first three entries are the pose
+/// @param heading θ = pose's θ with its sine and cosine
+template <typename Derived>
+UNICYCLE_CONTROL_INLINE PowerForm<typename Derived::Scalar> to_power_form(
+    const Eigen::MatrixBase<Derived>& pose, const HeadingTrig<typename Derived::Scalar>& heading) {
+  using Scalar = typename Derived::Scalar;
+  const Scalar x = pose[state_index::kX];
+  const Scalar y = pose[state_index::kY];
+  const Scalar c = heading.cos_theta;
+  const Scalar s = heading.sin_theta;
+  return PowerForm<Scalar>(pose[state_index::kTheta], x * c + y * s, x * s - y * c);
+}
+
 /// @brief Eq. (2): z1 = θ, z2 = x cos θ + y sin θ, z3 = x sin θ − y cos θ.
+/// @param pose (x, y, θ), or any vector whose first three entries are the pose
 template <typename Derived>
 UNICYCLE_CONTROL_INLINE PowerForm<typename Derived::Scalar> to_power_form(
     const Eigen::MatrixBase<Derived>& pose) {
   using Scalar = typename Derived::Scalar;
-  using std::cos;
-  using std::sin;
-  const Scalar x = pose[state_index::kX];
-  const Scalar y = pose[state_index::kY];
-  const Scalar theta = pose[state_index::kTheta];
-  const Scalar c = cos(theta);
-  const Scalar s = sin(theta);
-  return PowerForm<Scalar>(theta, x * c + y * s, x * s - y * c);
+  return to_power_form(pose, HeadingTrig<Scalar>::of(pose[state_index::kTheta]));
 }
 
 /// @brief Eqs. (2), (3): pose → (x1, x2, x3) with x1 = z1, x2 = z2, x3 = −2 z3 + z1 z2.

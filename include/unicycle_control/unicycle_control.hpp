@@ -10,6 +10,7 @@
 #include "unicycle_control/dynamic_model.hpp"
 #include "unicycle_control/error.hpp"
 #include "unicycle_control/goal_frame.hpp"
+#include "unicycle_control/heading_trig.hpp"
 #include "unicycle_control/input_limits.hpp"
 #include "unicycle_control/kinematic_controller.hpp"
 #include "unicycle_control/kinematic_laws.hpp"

@@ -5,6 +5,7 @@
 
 #include <optional>
 #include "unicycle_control/detail/inline.hpp"
+#include "unicycle_control/heading_trig.hpp"
 
 #include "unicycle_control/control_output.hpp"
 #include "unicycle_control/detail/validation.hpp"
@@ -53,6 +54,16 @@ class TrackedKinematicController {
     return {track(state, reference.input), reference.law};
   }
 
+  /// @brief As compute(state), with sin θ and cos θ supplied by the caller (an integrator that
+  /// shares them with the model).
+  /// @param heading θ = state's θ with its sine and cosine
+  UNICYCLE_CONTROL_INLINE ControlOutput<Input> compute(
+      const State& state, const HeadingTrig<Scalar>& heading) const noexcept {
+    const ControlOutput<Velocity<Scalar>> reference =
+        kinematic_.compute(state.template head<3>(), heading);
+    return {track(state, reference.input), reference.law};
+  }
+
   /// @brief As compute(state), with hysteresis on the kinematic controller's η switch.
   UNICYCLE_CONTROL_INLINE ControlOutput<Input> compute(const State& state, Law previous,
                                                        const Scalar& hysteresis) const noexcept {
@@ -64,6 +75,13 @@ class TrackedKinematicController {
   /// @brief The tracking (F, N) of the given @p law's (v, ω) at @p state.
   UNICYCLE_CONTROL_INLINE Input command(const State& state, Law law) const noexcept {
     return track(state, kinematic_.command(state.template head<3>(), law));
+  }
+
+  /// @brief As command(state, law), with sin θ and cos θ supplied by the caller.
+  /// @param heading θ = state's θ with its sine and cosine
+  UNICYCLE_CONTROL_INLINE Input command(const State& state, Law law,
+                                        const HeadingTrig<Scalar>& heading) const noexcept {
+    return track(state, kinematic_.command(state.template head<3>(), law, heading));
   }
 
   /// @brief The switched command compute(state).input.
