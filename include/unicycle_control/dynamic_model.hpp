@@ -33,9 +33,10 @@ class DynamicModel {
   using Input = Wrench<Scalar>;
 
   /// @throws InvalidParameter if @p params is invalid.
-  explicit DynamicModel(const DynamicModelParams<Scalar>& params = {}) : params_(params) {
-    params_.validate();
-  }
+  explicit DynamicModel(const DynamicModelParams<Scalar>& params = {})
+      : params_((params.validate(), params)),
+        inverse_mass_(Scalar(1) / params.mass),
+        inverse_inertia_(Scalar(1) / params.inertia) {}
 
   /// @brief The state derivative for pushing force F and steering torque N.
   /// @param state (x, y, θ, v, ω)
@@ -51,7 +52,8 @@ class DynamicModel {
     const Scalar v = state[state_index::kV];
     State dot;
     dot << v * heading.cos_theta, v * heading.sin_theta, state[state_index::kOmega],
-        input[input_index::kLinear] / params_.mass, input[input_index::kAngular] / params_.inertia;
+        input[input_index::kLinear] * inverse_mass_,
+        input[input_index::kAngular] * inverse_inertia_;
     return dot;
   }
 
@@ -59,6 +61,10 @@ class DynamicModel {
 
  private:
   DynamicModelParams<Scalar> params_;
+  // 1/m [1/kg] and 1/I [1/(kg m²)]: multiplying by them rather than dividing by m and I takes 8 %
+  // off a closed-loop step (README, Performance); results differ from F/m in the last bit.
+  Scalar inverse_mass_;
+  Scalar inverse_inertia_;
 };
 
 using DynamicModelParamsd = DynamicModelParams<double>;
