@@ -98,6 +98,31 @@ void BM_stage_latency(benchmark::State& st) {
 }
 BENCHMARK(BM_stage_latency);
 
+// Latency of one RK4 stage as this library's step runs it: stage k + 1 starts from x0 + h k_k, so
+// the four stages form one dependent chain through (v, omega) and (x, y), the heading's sine and
+// cosine coming from HeadingTrig::near() (off the chain: theta lags two stages behind).
+void BM_rk4_stage_latency(benchmark::State& st) {
+  const uc::DynamicModeld model;
+  const uc::DynamicControllerd c;
+  uc::DynamicStated x0 = bench::parking_start();
+  x0[0] = 0.5;
+  x0[2] = 0.3;
+  const auto heading = uc::HeadingTrigd::of(x0[2]);
+  uc::DynamicStated s = x0;
+  for (auto _ : st) {
+    const uc::DynamicStated k =
+        model.derivative(s, c.command(s, uc::Law::kInvariant, heading), heading);
+    // The next stage's state depends on this stage's derivative; written out coefficient by
+    // coefficient as rk4_step does (an Eigen expression here would add packet round trips).
+    s[0] = x0[0] + 1e-9 * k[0];
+    s[1] = x0[1] + 1e-9 * k[1];
+    s[3] = x0[3] + 1e-9 * k[3];
+    s[4] = x0[4] + 1e-9 * k[4];  // theta stays: its sine and cosine are off the chain
+    benchmark::DoNotOptimize(s);
+  }
+}
+BENCHMARK(BM_rk4_stage_latency);
+
 // Latency of sin and cos alone on a dependent chain.
 void BM_sincos_latency(benchmark::State& st) {
   double th = 0.3;
@@ -247,5 +272,9 @@ int main(int argc, char** argv) {
   std::printf("latency bound of a step = 2 x BM_stage_latency = %.2f ns (sin/cos chain %.2f ns)\n",
               bound, ns["BM_sincos_latency"]);
   std::printf("  BM_step_library / bound       %6.3f\n", ns["BM_step_library"] / bound);
+  const double chain = ns["BM_sincos_latency"] + 4 * ns["BM_rk4_stage_latency"];
+  std::printf("this step's chain = BM_sincos_latency + 4 x BM_rk4_stage_latency = %.2f ns\n",
+              chain);
+  std::printf("  BM_step_library / chain       %6.3f\n", ns["BM_step_library"] / chain);
   return 0;
 }
