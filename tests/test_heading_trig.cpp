@@ -155,9 +155,9 @@ struct PlainController {
 template <typename Model, typename Controller>
 int require_same_run(const Model& model, const Controller& controller,
                      const typename Model::State& start) {
-  static_assert(detail::shares_heading<Model, Controller>::value,
+  static_assert(detail::SharesHeading<Model, Controller>::value,
                 "the library's types take the shared heading path");
-  static_assert(!detail::shares_heading<PlainModel<Model>, PlainController<Controller>>::value,
+  static_assert(!detail::SharesHeading<PlainModel<Model>, PlainController<Controller>>::value,
                 "the wrappers take the generic path");
   const SimulationOptions<double> options{1e-3, 30.0};
   const auto shared = simulate(model, controller, start, options);

@@ -10,6 +10,7 @@ namespace unicycle_control {
   template struct DynamicModelParams<S>;                                            \
   template class DynamicModel<S>;                                                   \
   template class KinematicModel<S>;                                                 \
+  template struct HeadingTrig<S>;                                                   \
   template struct KinematicInvariantGains<S>;                                       \
   template struct KinematicSingularityGains<S>;                                     \
   template class KinematicInvariantLaw<S>;                                          \

@@ -90,7 +90,7 @@ UNICYCLE_CONTROL_INLINE StepResult<typename Model::State, typename Model::Input>
                 "closed_loop_step: the controller must act on the model's state type");
   static_assert(std::is_same_v<typename Model::Input, typename Controller::Input>,
                 "closed_loop_step: the controller must command the model's input type");
-  if constexpr (detail::shares_heading<Model, Controller>::value) {
+  if constexpr (detail::SharesHeading<Model, Controller>::value) {
     const auto first = HeadingTrig<typename State::Scalar>::of(state[state_index::kTheta]);
     const ControlOutput<typename Model::Input> output = controller.compute(state, first);
     const detail::HeldLawSharedHeadingRhs<Model, Controller> rhs{model, controller, output.law,

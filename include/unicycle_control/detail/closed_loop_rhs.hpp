@@ -44,9 +44,9 @@ struct HeldLawSharedHeadingRhs {
 
 // Whether the model and the controller take a caller's HeadingTrig (the library's do).
 template <typename Model, typename Controller, typename = void>
-struct shares_heading : std::false_type {};
+struct SharesHeading : std::false_type {};
 template <typename Model, typename Controller>
-struct shares_heading<
+struct SharesHeading<
     Model, Controller,
     std::void_t<decltype(std::declval<const Model&>().derivative(
                     std::declval<const typename Model::State&>(),
