@@ -14,8 +14,9 @@ namespace unicycle_control {
 /// An RK4 step evaluates the closed loop at four headings that differ from the step's first by
 /// δ = c h θ̇ (c = ½, ½, 1), a few milliradians at kilohertz rates. near() gets their sine and
 /// cosine from the first one's by angle addition with short series for sin δ and cos δ − 1:
-/// a dozen multiply-adds instead of a library call, within a few units in the last place of
-/// std::sin and std::cos (tests/test_heading_trig.cpp).
+/// a dozen multiplies and adds instead of a library call, within 1.1e-16 (half an ulp of 1) of
+/// the long-double sine and cosine in tests/test_heading_trig.cpp, where std::sin and std::cos
+/// themselves are within 5.6e-17.
 template <typename Scalar>
 struct HeadingTrig {
   Scalar theta;      ///< θ [rad]
