@@ -14,7 +14,10 @@ add_executable(unicycle_control_tests
   test_heading_trig.cpp
   test_validation.cpp
   test_real_robot.cpp
-  test_instantiation.cpp)
+  test_instantiation.cpp
+  test_switching.cpp
+  test_controllers.cpp
+  test_control_loop.cpp)
 target_link_libraries(unicycle_control_tests PRIVATE
   unicycle_control::unicycle_control unicycle_control_catch_main unicycle_control_dev_options)
 catch_discover_tests(unicycle_control_tests EXTRA_ARGS --warn NoTests)
@@ -115,11 +118,12 @@ if(UNICYCLE_CONTROL_BUILD_EXAMPLES)
   find_program(UNICYCLE_CONTROL_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
   if(UNICYCLE_CONTROL_SYSTEM_PYTHON)
     add_test(NAME parallel_parking_figures
-      COMMAND ${UNICYCLE_CONTROL_SYSTEM_PYTHON} ${PROJECT_SOURCE_DIR}/examples/plot_parallel_parking.py
+      COMMAND ${UNICYCLE_CONTROL_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_figures.py
+        ${PROJECT_SOURCE_DIR}/examples/plot_parallel_parking.py
         ${CMAKE_CURRENT_BINARY_DIR}/parallel_parking/parking.csv
         ${CMAKE_CURRENT_BINARY_DIR}/parallel_parking/figures)
     set_tests_properties(parallel_parking_figures PROPERTIES
-      FIXTURES_REQUIRED parking_csv PASS_REGULAR_EXPRESSION "wrote 5 figures")
+      FIXTURES_REQUIRED parking_csv PASS_REGULAR_EXPRESSION "all figure checks passed")
   endif()
 endif()
 
@@ -138,11 +142,20 @@ if(UNICYCLE_CONTROL_BUILD_EXAMPLES)
     PASS_REGULAR_EXPRESSION "diff_drive_robot: --goal x,y,theta is required")
 endif()
 
-# The robustness study's nominal figures (README): 1000 seeded start poses per controller.
+# The robustness study's nominal property: on 1000 seeded start poses each controller reaches the
+# goal in at least 97 % of the runs (--require-reached exits 1 below that), whatever README says.
 if(UNICYCLE_CONTROL_BUILD_EXAMPLES)
   add_test(NAME robustness_nominal
     COMMAND robustness --scenario nominal --samples 1000 --seed 1 --require-reached 97)
   set_tests_properties(robustness_nominal PROPERTIES
-    PASS_REGULAR_EXPRESSION "nominal +kinematic +98\\.4%.*nominal +dynamic +98\\.1%"
+    PASS_REGULAR_EXPRESSION "nominal +kinematic +[0-9.]+%.*nominal +dynamic +[0-9.]+%"
     FAIL_REGULAR_EXPRESSION "FAILED")
+endif()
+
+# The mutation tool's generator (tests/mutation), on snippets whose mutants are known by hand.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_FOUND)
+  add_test(NAME mutation_generator
+    COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/mutation/test_mutants.py)
+  set_tests_properties(mutation_generator PROPERTIES PASS_REGULAR_EXPRESSION "OK")
 endif()

@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "reference_equations.hpp"
 #include "test_support.hpp"
 #include "unicycle_control/dynamic_controller.hpp"
 #include "unicycle_control/dynamic_model.hpp"
@@ -16,18 +17,45 @@ using namespace unicycle_control;
 
 namespace {
 
-// A switched law acting directly on (4) or (5): the test's own model of the transformed system.
-template <typename Switched>
-struct TransformedController {
-  using State = typename Switched::State;
-  using Input = typename Switched::Input;
-  Switched law;
-  ControlOutput<Input> compute(const State& x) const {
-    const Law l = law.select(x);
-    return {law.evaluate(l, x), l};
+// The switched laws acting directly on (4) and (5), written from reference_equations.hpp: the
+// direct integration shares no control code with the robot simulation it is compared with.
+struct ReferenceKinematicLaw {
+  using State = IntegratorState<double>;
+  using Input = IntegratorInput<double>;
+  reference::KinematicGains g;
+  Law select(const State& x) const {
+    return std::abs(reference::eta(x[0], x[1], x[2])) >= g.eta_bar ? Law::kSingularity
+                                                                   : Law::kInvariant;
   }
-  Input command(const State& x, Law l) const { return law.evaluate(l, x); }
+  Input command(const State& x, Law l) const {
+    const reference::Vec3 v{x[0], x[1], x[2]};
+    const reference::Vec2 u =
+        l == Law::kSingularity ? reference::law7(g.ks, g.kp, v) : reference::law6(g.k1, g.k2, v);
+    return {u[0], u[1]};
+  }
+  ControlOutput<Input> compute(const State& x) const { return {command(x, select(x)), select(x)}; }
 };
+
+struct ReferenceDynamicLaw {
+  using State = DoubleIntegratorState<double>;
+  using Input = IntegratorInput<double>;
+  reference::DynamicGains g;
+  Law select(const State& p) const {
+    return std::abs(reference::eta(p[0], p[1], p[2])) >= g.eta_bar ? Law::kSingularity
+                                                                   : Law::kInvariant;
+  }
+  Input command(const State& p, Law l) const {
+    const reference::Vec5 v{p[0], p[1], p[2], p[3], p[4]};
+    const reference::Vec2 u = l == Law::kSingularity ? reference::law9(g.ks1, g.ks2, g.kd, v)
+                                                     : reference::law8(g.k1, g.k2, g.k3, v);
+    return {u[0], u[1]};
+  }
+  ControlOutput<Input> compute(const State& p) const { return {command(p, select(p)), select(p)}; }
+};
+
+// Table 1 and eta_bar = 3, as numbers (not the library's defaults).
+constexpr reference::KinematicGains kTable1Kinematic{0.6, 0.9, 2.0, 0.9, 3.0};
+constexpr reference::DynamicGains kTable1Dynamic{0.25, 0.75, 0.25, 0.3, 0.4, 0.5, 3.0, 10, 15};
 
 struct NonholonomicIntegrator {  // (4)
   using State = IntegratorState<double>;
@@ -178,11 +206,10 @@ TEST_CASE("dynamic switched controller switch counts from the parking start",
 
 TEST_CASE("kinematic robot simulation obeys the nonholonomic integrator 4", "[closed_loop]") {
   // The kinematic model under the switched kinematic controller, mapped through (3), against (4)
-  // integrated directly under the same switched law from the transformed start.
+  // integrated directly under the paper's switched laws (reference_equations.hpp).
   const KinematicControllerd controller;
   const auto robot = simulate(KinematicModeld{}, controller, kParkingStart, {1e-3, 15.0});
-  const TransformedController<KinematicControllerd::Switched> transformed{
-      controller.switched_law()};
+  const ReferenceKinematicLaw transformed{kTable1Kinematic};
   const auto direct =
       simulate(NonholonomicIntegrator{}, transformed, to_integrator(kParkingStart), {1e-3, 15.0});
   REQUIRE(robot.samples.size() == direct.samples.size());
@@ -203,7 +230,7 @@ TEST_CASE("kinematic robot simulation obeys the nonholonomic integrator 4", "[cl
 TEST_CASE("dynamic robot simulation obeys the double integrator 5", "[closed_loop]") {
   const DynamicControllerd controller;
   const auto robot = simulate(DynamicModeld{}, controller, at_rest(kParkingStart), {1e-3, 20.0});
-  const TransformedController<DynamicControllerd::Switched> transformed{controller.switched_law()};
+  const ReferenceDynamicLaw transformed{kTable1Dynamic};
   const auto direct = simulate(DoubleIntegrator{}, transformed,
                                to_double_integrator(at_rest(kParkingStart)), {1e-3, 20.0});
   REQUIRE(robot.samples.size() == direct.samples.size());

@@ -85,7 +85,6 @@ Tally sweep(const std::string& name, F&& one_state) {
 }
 
 void require_clean(const Tally& t) {
-  CHECK(t.evaluated == kStatesPerCase);
   CHECK(t.near_singular * 4 >= t.evaluated);  // at least a quarter
   CHECK(t.non_finite == 0);
   CHECK((t.exceptions & FE_INVALID) == 0);

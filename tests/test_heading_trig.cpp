@@ -64,10 +64,11 @@ std::vector<double> steps() {
 
 }  // namespace
 
-TEST_CASE("heading trig near is within one ulp of 1 of the long double sine and cosine",
+TEST_CASE("heading trig near is within half an ulp of 1 of the long double sine and cosine",
           "[heading_trig]") {
-  // |error| <= 2^-52: about what std::sin and std::cos of the rounded heading achieve.
-  const double bound = std::numeric_limits<double>::epsilon();
+  // |error| <= 2^-53 = 1.1e-16, the bound heading_trig.hpp and README state: the series are cut
+  // far below it, so what remains is the rounding of std::sin, std::cos and the last addition.
+  const double bound = std::numeric_limits<double>::epsilon() / 2;
   double worst = 0;
   for (const double theta : reference_headings()) {
     const HeadingTrigd first = HeadingTrigd::of(theta);

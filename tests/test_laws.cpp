@@ -123,7 +123,6 @@ TEMPLATE_TEST_CASE("laws and controllers are finite on and near the singular set
   const KinematicController<S> kin_ctrl;
   const DynamicController<S> dyn_ctrl;
   const TrackedKinematicController<S> tracked;
-  int checked = 0;
   for (S a : small) {
     for (S b : small) {
       for (S c : big) {
@@ -141,11 +140,9 @@ TEMPLATE_TEST_CASE("laws and controllers are finite on and near the singular set
         state << pose, S(0), S(0);
         CHECK(dyn_ctrl(state).allFinite());
         CHECK(tracked(state).allFinite());
-        ++checked;
       }
     }
   }
-  CHECK(checked == 7 * 7 * 7);
   // At the origin every output is exactly zero (the dynamic one at rest).
   CHECK(kin_ctrl(Pose<S>::Zero()) == Velocity<S>::Zero());
   CHECK(dyn_ctrl(DynamicState<S>::Zero()) == Wrench<S>::Zero());

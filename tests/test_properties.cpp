@@ -4,6 +4,7 @@
 #include <rapidcheck/catch.h>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <limits>
 
 #include "unicycle_control/unicycle_control.hpp"
 
@@ -110,16 +111,21 @@ TEST_CASE("property the active law follows the eta rule", "[property]") {
       [] {
         const IntegratorStated x(*coordinate(), *coordinate(), *coordinate());
         const double eta_bar = *in_range(0.01, 10);
-        const double eta = singularity_measure(x);
+        // The definition, not the library's evaluation. Where x1^2 + x2^2 underflows the library
+        // counts the state as on D-infinity (singularity_measure.hpp): left out here.
+        RC_PRE(x[0] * x[0] + x[1] * x[1] >= std::numeric_limits<double>::min());
+        const double eta = x[2] / std::hypot(x[0], x[1]);
         // Away from the boundary (where rounding of x3 / r can tip either way).
         RC_PRE(std::abs(std::abs(eta) - eta_bar) > 1e-9 * eta_bar);
         const Law expected = std::abs(eta) >= eta_bar ? Law::kSingularity : Law::kInvariant;
         RC_ASSERT(select_law(x, eta_bar) == expected);
+        // The controller decides on the pose that maps to x: the same rule, away from the
+        // boundary by more than the round trip through the pose can move eta.
         KinematicControllerParamsd p;
         p.eta_bar = eta_bar;
         const KinematicControllerd controller(p);
-        RC_ASSERT(controller.select_law(pose_from_integrator(x)) ==
-                  select_law(to_integrator(pose_from_integrator(x)), eta_bar));
+        RC_PRE(std::abs(std::abs(eta) - eta_bar) > 1e-6 * (1 + eta_bar));
+        RC_ASSERT(controller.select_law(pose_from_integrator(x)) == expected);
       },
       /*verbose=*/true);
 }

@@ -30,10 +30,21 @@ TEST_CASE("power form and integrator coordinates at hand-computed poses", "[tran
   // Heading pi/2 at (1, 3): z2 = y = 3, z3 = x = 1, x3 = -2 + (pi/2) 3.
   const double pi = 3.14159265358979323846;
   const PowerForm<double> z = to_power_form(Pose<double>(1.0, 3.0, pi / 2));
+  CHECK(z[0] == pi / 2);
   CHECK_THAT(z[1], Catch::Matchers::WithinAbs(3.0, 1e-15));
   CHECK_THAT(z[2], Catch::Matchers::WithinAbs(1.0, 1e-15));
-  CHECK_THAT(to_integrator(Pose<double>(1.0, 3.0, pi / 2))[2],
-             Catch::Matchers::WithinAbs(-2.0 + 1.5 * pi, 1e-14));
+  const IntegratorState<double> xi = to_integrator(Pose<double>(1.0, 3.0, pi / 2));
+  CHECK(xi[0] == pi / 2);
+  CHECK_THAT(xi[1], Catch::Matchers::WithinAbs(3.0, 1e-15));
+  CHECK_THAT(xi[2], Catch::Matchers::WithinAbs(-2.0 + 1.5 * pi, 1e-14));
+  // A pose with every coordinate of z non-zero and distinct: (x, y, theta) = (2, -1, 0.3).
+  const double c = std::cos(0.3), s = std::sin(0.3);
+  const PowerForm<double> w = to_power_form(Pose<double>(2.0, -1.0, 0.3));
+  CHECK(w[0] == 0.3);
+  CHECK_THAT(w[1], Catch::Matchers::WithinAbs(2 * c - s, 1e-15));
+  CHECK_THAT(w[2], Catch::Matchers::WithinAbs(2 * s + c, 1e-15));
+  const IntegratorState<double> xw = to_integrator(Pose<double>(2.0, -1.0, 0.3));
+  CHECK_THAT(xw[2], Catch::Matchers::WithinAbs(-2 * (2 * s + c) + 0.3 * (2 * c - s), 1e-15));
 }
 
 TEMPLATE_TEST_CASE("coordinate transforms round-trip to rounding", "[transforms]", float, double) {

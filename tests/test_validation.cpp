@@ -5,6 +5,7 @@
 #include <functional>
 #include <limits>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -172,7 +173,16 @@ TEMPLATE_TEST_CASE("every parameter rejects non-finite zero and negative values"
                                                       {S(-0.0), "= -0 "},
                                                       {S(-2.5), "-2.5"}};
   const auto fields = all_fields<S>();
-  CHECK(fields.size() == 35);
+  // The table covers every parameter struct of the library.
+  std::set<std::string> structs;
+  for (const auto& field : fields) structs.insert(field.name.substr(0, field.name.find("::")));
+  CHECK(structs == std::set<std::string>{"KinematicInvariantGains", "KinematicSingularityGains",
+                                         "DynamicInvariantGains", "DynamicSingularityGains",
+                                         "KinematicControllerParams", "DynamicControllerParams",
+                                         "DynamicModelParams", "VelocityTrackingParams",
+                                         "WrenchLimits", "VelocityLimits",
+                                         "DifferentialDriveParams", "GoalTolerance",
+                                         "SampledSimulationOptions", "SimulationOptions"});
   for (const auto& field : fields) {
     for (const auto& [value, text] : bad) {
       INFO(field.name << " = " << text);

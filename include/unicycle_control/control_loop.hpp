@@ -21,7 +21,7 @@
 
 namespace unicycle_control {
 
-/// @brief When the goal counts as reached: all bounds hold at once.
+/// @brief When the goal counts as reached: all bounds hold at once (each inclusive, ≤).
 template <typename Scalar>
 struct GoalTolerance {
   Scalar position = Scalar(0.01);           ///< distance to the goal [m], > 0

@@ -105,7 +105,7 @@ _BINARY_SPACED = re.compile(r"(?<=\S) (\+=|-=|\+|-|\*|/|<=|>=|==|!=|<|>|&&|\|\|)
 _NUMBER = re.compile(r"(?<![\w.])(\d+\.\d*(?:[eE][-+]?\d+)?|\d*\.\d+(?:[eE][-+]?\d+)?|"
                      r"\d+[eE][-+]?\d+|\d+)(?![\w.])")
 _SIMPLE_ARG = re.compile(r"^-?(?:[A-Za-z_][\w:]*|\d[\w.]*)(?:(?:\.|->)[A-Za-z_]\w*|\[[\w:]+\])*$")
-_SIMPLE_FACTOR = re.compile(r"^(?:[A-Za-z_][\w:]*(?:(?:\.|->)[A-Za-z_]\w*|\[[\w:]+\])*|"
+_SIMPLE_FACTOR = re.compile(r"(?:[A-Za-z_][\w:]*(?:(?:\.|->)[A-Za-z_]\w*|\[[\w:]+\])*|"
                             r"\d[\w.]*|Scalar\(-?[\w.]+\))")
 _KEYWORDS_BEFORE_PAREN = {"if", "for", "while", "switch", "return", "sizeof", "catch",
                           "static_cast", "decltype", "noexcept", "alignof", "template"}

@@ -2,7 +2,8 @@
 """Mutation testing of the library's headers against the project's own test suite.
 
     python3 tests/mutation/mutate.py [--build-dir DIR] [--jobs N] [--sample N --seed S]
-                                     [--files GLOB] [--min-score PCT] [--report FILE] [--list]
+                                     [--files GLOB] [--min-score PCT] [--report FILE] [--rerun REPORT]
+                                     [--list]
 
 It generates one-token mutants of include/unicycle_control/**/*.hpp (mutants.py: operator and
 comparison swaps, sign flips, dropped terms, factors and statements, constant changes, swapped
@@ -234,6 +235,8 @@ def main():
                         ",".join(mutgen.OPERATORS))
     parser.add_argument("--min-score", type=float, help="exit 1 below this score [%%]")
     parser.add_argument("--report", help="write one JSON line per mutant here")
+    parser.add_argument("--rerun", metavar="REPORT",
+                        help="only the mutants that survived in this earlier --report")
     parser.add_argument("--list", action="store_true", help="list the mutants and stop")
     parser.add_argument("--equivalents", default=os.path.join(HERE, "equivalent.txt"))
     args = parser.parse_args()
@@ -258,6 +261,10 @@ def main():
     if args.sample is not None and args.sample < total:
         mutants = sorted(random.Random(args.seed).sample(mutants, args.sample),
                          key=lambda m: (m.path, m.start))
+    if args.rerun:
+        with open(args.rerun, encoding="utf-8") as f:
+            wanted = {r["id"] for r in map(json.loads, f) if r["status"] == "survived"}
+        mutants = [m for m in mutants if m.ident in wanted]
     equivalents = load_equivalents(args.equivalents)
     if args.list:
         for m in mutants:
