@@ -224,3 +224,39 @@ TEST_CASE("goal tolerance bounds are inclusive", "[loop]") {
   CHECK(status(0, 0, 0, std::nextafter(0.125, 1.0), 0) == LoopStatus::kRunning);
   CHECK(status(0, 0, 0, 0, std::nextafter(0.0625, 1.0)) == LoopStatus::kRunning);
 }
+
+TEST_CASE("reset and set goal return the loop to its state before the first update", "[loop]") {
+  // Documented: before the first update the command is zero, the law kSingularity, the status
+  // kRunning, no switch logged and the goal not reached.
+  const auto fresh = [](const ControlLoop<KinematicControllerd>& loop) {
+    CHECK(loop.command() == Velocityd::Zero());
+    CHECK(loop.law() == Law::kSingularity);
+    CHECK(loop.status() == LoopStatus::kRunning);
+    CHECK(loop.switch_count() == 0);
+    CHECK(loop.switch_log().size() == 0);
+    CHECK_FALSE(loop.goal_reached());
+  };
+  ControlLoop<KinematicControllerd> loop;
+  fresh(loop);
+  const auto drive = [&] {  // ends in the invariant law, at the goal, after switches
+    for (int k = 0; k < 4; ++k) {
+      loop.update(0.1 * k, pose_from_integrator(IntegratorStated(0.6, 0.8, k % 2 ? 3.1 : 2.9)));
+    }
+    loop.update(1.0, Posed(0.001, 0.0, 0.0));
+    REQUIRE(loop.goal_reached());
+    REQUIRE(loop.law() == Law::kInvariant);
+    REQUIRE(loop.status() == LoopStatus::kGoalReached);
+    REQUIRE(loop.switch_count() == 4);  // 2.9, 3.1, 2.9, 3.1, then the goal: four changes
+    REQUIRE(loop.command() != Velocityd::Zero());
+  };
+  drive();
+  loop.reset();
+  fresh(loop);
+  drive();
+  REQUIRE(loop.set_goal(Posed(1.0, 0.0, 0.0)));
+  fresh(loop);
+  CHECK(loop.goal() == Posed(1.0, 0.0, 0.0));
+  // The new goal is what the loop drives to: the old goal's pose is 1 m away from it.
+  CHECK(loop.update(2.0, Posed(0.001, 0.0, 0.0)).status == LoopStatus::kRunning);
+  CHECK_FALSE(loop.goal_reached());
+}

@@ -102,6 +102,7 @@ class Unit:
         self.headers = set()
         self.baseline_seconds = 0.0
         self.kills = 0
+        self.kills_by_header = {}
         self.compile_seconds = 3.0  # refined by every compile
         self.pch = None
 
@@ -332,8 +333,9 @@ def main():
             f.write(m.apply(original))
         try:
             seeing = [u for u in units if m.path in u.headers]
-            with lock:  # most kills per second of compiling first
-                seeing.sort(key=lambda u: -(u.kills + 1) / (u.compile_seconds + u.baseline_seconds))
+            with lock:  # most kills of this header's mutants per second of compiling first
+                seeing.sort(key=lambda u: (-(u.kills_by_header.get(m.path, 0) + 0.1 * u.kills + 1) /
+                                           (u.compile_seconds + u.baseline_seconds)))
             started = time.monotonic()
             result = {"status": "survived", "by": None, "units_run": 0}
             compiled_any = False
@@ -362,6 +364,7 @@ def main():
                               "units_run": result["units_run"]}
                     with lock:
                         u.kills += 1
+                        u.kills_by_header[m.path] = u.kills_by_header.get(m.path, 0) + 1
                     break
             if not seeing:
                 result = {"status": "survived", "by": "no test unit includes this header",
