@@ -260,3 +260,29 @@ TEST_CASE("reset and set goal return the loop to its state before the first upda
   CHECK(loop.update(2.0, Posed(0.001, 0.0, 0.0)).status == LoopStatus::kRunning);
   CHECK_FALSE(loop.goal_reached());
 }
+
+TEMPLATE_TEST_CASE("limits turn a NaN input into zero and keep infinities at the bound",
+                   "[limits]", float, double) {
+  using S = TestType;
+  const S nan = std::numeric_limits<S>::quiet_NaN();
+  const S inf = std::numeric_limits<S>::infinity();
+  for (const LimitMode mode : {LimitMode::kClamp, LimitMode::kPreserveDirection}) {
+    const VelocityLimits<S> limits{S(2), S(3), mode};
+    CHECK(limit(Velocity<S>(nan, S(1)), limits) == Velocity<S>(S(0), S(1)));
+    CHECK(limit(Velocity<S>(S(1), nan), limits) == Velocity<S>(S(1), S(0)));
+    CHECK(limit(Wrench<S>(nan, nan), WrenchLimits<S>{S(5), S(5), mode}) == Wrench<S>::Zero());
+    const Velocity<S> big = limit(Velocity<S>(inf, -inf), limits);
+    CHECK(big[0] == S(2));
+    CHECK(big[1] == S(-3));
+  }
+  // Direction kept: (4, 1) against |v| <= 2, |w| <= 3 scales both by 1/2.
+  const Velocity<S> kept =
+      limit(Velocity<S>(S(4), S(1)), VelocityLimits<S>{S(2), S(3), LimitMode::kPreserveDirection});
+  CHECK(kept[0] == S(2));
+  CHECK(kept[1] == S(0.5));
+  // The second bound binds after the first: (4, 6) against (2, 1) scales by 1/6.
+  const Velocity<S> both =
+      limit(Velocity<S>(S(4), S(6)), VelocityLimits<S>{S(2), S(1), LimitMode::kPreserveDirection});
+  CHECK(both[0] == Approx(S(4) / S(6)).epsilon(1e-6));
+  CHECK(both[1] == Approx(S(1)).epsilon(1e-6));
+}

@@ -44,7 +44,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 
 # How a unit is run beyond its binary (mirrors tests/CMakeLists.txt).
 RUN_ARGS = {"unicycle_control_fuzz_replay": [os.path.join(ROOT, "tests", "fuzz", "corpus")]}
-PCH_TEXT = "#pragma once\n#include <catch2/catch.hpp>\n#include <Eigen/Core>\n" \
+PCH_TEXT = "#include <catch2/catch.hpp>\n#include <Eigen/Core>\n" \
            "#include <random>\n#include <string>\n#include <vector>\n"
 RUN_ENV = {"unicycle_control_properties": {"RC_PARAMS": "max_success=10000 seed=42"}}
 
@@ -125,8 +125,8 @@ class Unit:
         args = list(self.compile_args)
         out = args.index("-o")
         del args[out:out + 2]
-        return [a for a in args[1:] if a != self.source and a != "-c" and
-                os.path.realpath(a) != self.source and a != "-I" + INCLUDE]
+        return [a for a in args[1:] if a not in (self.source, "-c", "-Werror", "-I" + INCLUDE)
+                and os.path.realpath(a) != self.source]
 
     def link_cmd(self, obj, binary):
         return self.link_prefix + [obj] + self.others + ["-o", binary] + self.link_suffix
@@ -262,10 +262,19 @@ def main():
     if args.sample is not None and args.sample < total:
         mutants = sorted(random.Random(args.seed).sample(mutants, args.sample),
                          key=lambda m: (m.path, m.start))
+    carried = []  # (mutant, result) of an earlier run, counted but not run again
     if args.rerun:
         with open(args.rerun, encoding="utf-8") as f:
-            wanted = {r["id"] for r in map(json.loads, f) if r["status"] == "survived"}
-        mutants = [m for m in mutants if m.ident in wanted]
+            earlier = {r["id"]: r for r in map(json.loads, f)}
+        by_id = {m.ident: m for m in mutants}
+        missing = [i for i in earlier if i not in by_id]
+        if missing or len(earlier) != len(mutants):
+            fail(f"--rerun: {args.rerun} was made from other headers ({len(missing)} of its "
+                 f"mutants no longer exist, {len(mutants)} mutants now, {len(earlier)} there)")
+        carried = [(by_id[i], r) for i, r in earlier.items() if r["status"] != "survived"]
+        mutants = [m for m in mutants if earlier[m.ident]["status"] == "survived"]
+        log(f"--rerun: {len(mutants)} survivors of {args.rerun} run again, "
+            f"{len(carried)} results carried over")
     equivalents = load_equivalents(args.equivalents)
     if args.list:
         for m in mutants:
@@ -308,6 +317,8 @@ def main():
             proc = subprocess.run([u.compile_args[0], *flags, "-x", "c++-header", header,
                                    "-o", header + ".gch"], cwd=u.compile_dir,
                                   stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+            if proc.returncode != 0:
+                log(f"  precompiled header not built, compiling without: {proc.stdout[-500:]}")
             pch_by_flags[flags] = header if proc.returncode == 0 else None
         u.pch = pch_by_flags[flags]
 
@@ -338,7 +349,6 @@ def main():
                                            (u.compile_seconds + u.baseline_seconds)))
             started = time.monotonic()
             result = {"status": "survived", "by": None, "units_run": 0}
-            compiled_any = False
             for u in seeing:
                 obj = os.path.join(wdir, "unit.o")
                 binary = os.path.join(wdir, "unit")
@@ -351,11 +361,11 @@ def main():
                     u.compile_seconds = 0.7 * u.compile_seconds + 0.3 * (
                         time.monotonic() - compile_start)
                 if proc.returncode != 0:
-                    if not compiled_any:
-                        result = {"status": "not-compiling", "by": u.name, "units_run": 0}
-                        break
-                    continue  # one unit instantiates what another does not: not a kill
-                compiled_any = True
+                    # Not a program: no unit may build it (a unit that compiled it did not
+                    # instantiate the mutated template).
+                    result = {"status": "not-compiling", "by": u.name,
+                              "units_run": result["units_run"]}
+                    break
                 subprocess.run(u.link_cmd(obj, binary), cwd=u.cwd, check=True)
                 code, tail, _ = u.run(binary, timeout=10 * u.baseline_seconds + 10)
                 result["units_run"] += 1
@@ -404,6 +414,12 @@ def main():
     if report:
         report.close()
 
+    if carried:
+        equivalents_now = load_equivalents(args.equivalents)
+        for m, r in carried:
+            if r["status"] == "equivalent" and m.ident not in equivalents_now:
+                r = dict(r, status="survived")
+            results.append((m, r))
     counts = {}
     for _, r in results:
         counts[r["status"]] = counts.get(r["status"], 0) + 1
