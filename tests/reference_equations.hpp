@@ -41,9 +41,7 @@ inline Vec2 law6(double k1, double k2, const Vec3& x) {
 }
 
 // Law (7).
-inline Vec2 law7(double ks, double kp, const Vec3& x) {
-  return {ks * x[0] + kp, ks * x[1] + kp};
-}
+inline Vec2 law7(double ks, double kp, const Vec3& x) { return {ks * x[0] + kp, ks * x[1] + kp}; }
 
 // Law (8) on ρ.
 inline Vec2 law8(double k1, double k2, double k3, const Vec5& p) {

@@ -124,11 +124,10 @@ TEST_CASE("simulate sampled feeds the loop what measure returns", "[sampled]") {
   CHECK(records[0].command != controller(start));
   // A measurement that is never finite: every update commands zero, and the robot stays put.
   ControlLoop<KinematicControllerd> blind;
-  const auto stuck = simulate_sampled(KinematicModeld{}, blind, start, {0.1, 0.01, 1.0},
-                                      [](double, const Posed&) {
-                                        return Posed::Constant(
-                                            std::numeric_limits<double>::quiet_NaN());
-                                      });
+  const auto stuck =
+      simulate_sampled(KinematicModeld{}, blind, start, {0.1, 0.01, 1.0}, [](double, const Posed&) {
+        return Posed::Constant(std::numeric_limits<double>::quiet_NaN());
+      });
   for (const auto& r : stuck) {
     CHECK(r.status == LoopStatus::kInvalidMeasurement);
     CHECK(r.command == Velocityd::Zero());
@@ -190,6 +189,14 @@ TEST_CASE("trajectory counts law changes and reports their times", "[simulation]
   }
   CHECK(steady.switch_count() == 0);
   CHECK(steady.switch_times().empty());
+  // A change between the first two samples counts too.
+  Trajectory<Posed, Velocityd> early;
+  for (const Law law : {Law::kSingularity, Law::kInvariant, Law::kInvariant}) {
+    early.samples.push_back(
+        {0.5 * static_cast<double>(early.samples.size()), Posed::Zero(), Velocityd::Zero(), law});
+  }
+  CHECK(early.switch_count() == 1);
+  CHECK(early.switch_times() == std::vector<double>{0.5});
 }
 
 TEST_CASE("the loop's law switches are logged at the update times", "[loop]") {
@@ -261,8 +268,8 @@ TEST_CASE("reset and set goal return the loop to its state before the first upda
   CHECK_FALSE(loop.goal_reached());
 }
 
-TEMPLATE_TEST_CASE("limits turn a NaN input into zero and keep infinities at the bound",
-                   "[limits]", float, double) {
+TEMPLATE_TEST_CASE("limits turn a NaN input into zero and keep infinities at the bound", "[limits]",
+                   float, double) {
   using S = TestType;
   const S nan = std::numeric_limits<S>::quiet_NaN();
   const S inf = std::numeric_limits<S>::infinity();
@@ -285,4 +292,66 @@ TEMPLATE_TEST_CASE("limits turn a NaN input into zero and keep infinities at the
       limit(Velocity<S>(S(4), S(6)), VelocityLimits<S>{S(2), S(1), LimitMode::kPreserveDirection});
   CHECK(both[0] == Approx(S(4) / S(6)).epsilon(1e-6));
   CHECK(both[1] == Approx(S(1)).epsilon(1e-6));
+}
+
+TEST_CASE("simulate sampled splits each period into round of period over physics dt RK4 steps",
+          "[sampled]") {
+  // Documented: control_period is split into round(control_period / physics_dt) equal RK4 steps.
+  // With T = 0.3 and physics_dt = 0.11 that is 3 steps of 0.1 (not 2 of 0.15, nor of 0.11): the
+  // first period must equal three rk4_step() calls of 0.1 under the held command, to the bit.
+  ControlLoop<DynamicControllerd> loop;
+  DynamicStated start;
+  start << 2.0, -1.0, 0.5, 0.4, -0.3;
+  const DynamicModeld model;
+  const auto records = simulate_sampled(model, loop, start, {0.3, 0.11, 0.6});
+  REQUIRE(records.size() == 2);
+  const Wrenchd held = records[0].command;
+  const auto rhs = [&](double, const DynamicStated& s) { return model.derivative(s, held); };
+  DynamicStated manual = start;
+  for (int j = 0; j < 3; ++j) manual = rk4_step(rhs, 0.1 * j, manual, 0.1);
+  CHECK(records[1].state == manual);
+  DynamicStated two = start;
+  for (int j = 0; j < 2; ++j) two = rk4_step(rhs, 0.15 * j, two, 0.15);
+  CHECK((records[1].state - two).norm() > 1e-9);  // the step count is visible at this size
+}
+
+TEST_CASE("simulate and simulate sampled refuse invalid options naming the field", "[simulation]") {
+  const auto message = [](auto&& run) {
+    try {
+      run();
+    } catch (const InvalidParameter& e) {
+      return std::string(e.what());
+    }
+    return std::string("no exception");
+  };
+  ControlLoop<KinematicControllerd> loop;
+  const Posed start(1.0, 0.0, 0.0);
+  CHECK_THAT(message([&] {
+               simulate_sampled(KinematicModeld{}, loop, start, {0.0, 1e-3, 1.0});
+             }),
+             Catch::Matchers::Contains("SampledSimulationOptions::control_period = 0"));
+  CHECK_THAT(message([&] {
+               simulate_sampled(KinematicModeld{}, loop, start, {0.01, 0.02, 1.0});
+             }),
+             Catch::Matchers::Contains("SampledSimulationOptions::physics_dt = 0.02"));
+  CHECK_THAT(message([&] {
+               simulate(KinematicModeld{}, KinematicControllerd{}, start, {-1, 1});
+             }),
+             Catch::Matchers::Contains("SimulationOptions::dt = -1"));
+  CHECK_THAT(message([&] {
+               simulate(KinematicModeld{}, KinematicControllerd{}, start, {0.1, 0});
+             }),
+             Catch::Matchers::Contains("SimulationOptions::duration = 0"));
+}
+
+TEST_CASE("a run shorter than half a step records the start alone", "[simulation]") {
+  // round(duration / dt) = 0 steps: one sample, at t = 0, with the start's command.
+  const KinematicControllerd controller;
+  const Posed start(1.0, 2.0, 0.5);
+  const auto run = simulate(KinematicModeld{}, controller, start, {1e-3, 4e-4});
+  REQUIRE(run.samples.size() == 1);
+  CHECK(run.samples[0].t == 0.0);
+  CHECK(run.samples[0].state == start);
+  CHECK(run.samples[0].input == controller(start));
+  CHECK(run.switch_count() == 0);
 }

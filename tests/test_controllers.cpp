@@ -151,8 +151,13 @@ TEST_CASE("sufficient conditions compare against a quarter of the squared gain",
   p.singularity.ks1 = 1.2;
   CHECK(violated_conditions(p) ==
         std::vector<SufficientCondition>{SufficientCondition::kDynamicKs1BelowQuarterKs2Sq});
+  p.singularity.ks1 = 0.9;  // between ks2^2/5 = 0.8 and ks2^2/4 = 1: met
+  CHECK(violated_conditions(p).empty());
+  p.singularity = {0.25, 1.0, 0.5};  // ks1 = ks2^2/4 exactly: the strict condition fails
+  CHECK(violated_conditions(p) ==
+        std::vector<SufficientCondition>{SufficientCondition::kDynamicKs1BelowQuarterKs2Sq});
   // Exactly on a boundary a strict inequality fails: k2 = 1, k1 = 1/4 = k2^2/4.
-  p.singularity.ks1 = 0.7;
+  p.singularity = {0.7, 2.0, 0.5};
   p.invariant = {0.25, 1.0, 0.125};
   CHECK(violated_conditions(p) ==
         std::vector<SufficientCondition>{SufficientCondition::kDynamicK1BelowQuarterK2Sq});

@@ -9,9 +9,9 @@
 #include "reference_equations.hpp"
 #include "unicycle_control/control_loop.hpp"
 #include "unicycle_control/dynamic_controller.hpp"
+#include "unicycle_control/dynamic_laws.hpp"
 #include "unicycle_control/kinematic_controller.hpp"
 #include "unicycle_control/kinematic_laws.hpp"
-#include "unicycle_control/dynamic_laws.hpp"
 #include "unicycle_control/singularity_measure.hpp"
 #include "unicycle_control/switch_log.hpp"
 #include "unicycle_control/transforms.hpp"
@@ -45,6 +45,9 @@ TEMPLATE_TEST_CASE("eta is signed infinity on D-infinity and where x3 over r ove
   // Just inside the representable range it is finite and exact to rounding.
   const S eta = singularity_measure(IntegratorState<S>(S(0.5), S(0), big));
   CHECK(eta == S(2) * big);
+  // Exactly at the largest finite value: x3 = max / 2, r = 1/2 (both exact) gives eta = max.
+  const S max = std::numeric_limits<S>::max();
+  CHECK(singularity_measure(IntegratorState<S>(S(0), S(0.5), -max / S(2))) == -max);
 }
 
 TEMPLATE_TEST_CASE("the singularity law acts on the closed set abs eta at least eta bar", "[eta]",
@@ -121,8 +124,9 @@ DynamicState<S> dynamic_at_eta(S eta) {
 
 }  // namespace
 
-TEST_CASE("hysteresis leaves the invariant law at eta bar plus h and the singularity law at eta bar",
-          "[eta]") {
+TEST_CASE(
+    "hysteresis leaves the invariant law at eta bar plus h and the singularity law at eta bar",
+    "[eta]") {
   // eta_bar = 3, h = 0.5. From the invariant law the threshold is 3.5; from the singularity law 3.
   // Probes sit 0.1 away from each threshold, far beyond the round trip through the pose.
   const double h = 0.5;
@@ -142,9 +146,9 @@ TEST_CASE("hysteresis leaves the invariant law at eta bar plus h and the singula
     Law expected;
   };
   const Probe probes[] = {
-      {3.4, Law::kInvariant, Law::kInvariant},     {3.6, Law::kInvariant, Law::kSingularity},
-      {-3.4, Law::kInvariant, Law::kInvariant},    {-3.6, Law::kInvariant, Law::kSingularity},
-      {3.1, Law::kSingularity, Law::kSingularity}, {2.9, Law::kSingularity, Law::kInvariant},
+      {3.4, Law::kInvariant, Law::kInvariant},      {3.6, Law::kInvariant, Law::kSingularity},
+      {-3.4, Law::kInvariant, Law::kInvariant},     {-3.6, Law::kInvariant, Law::kSingularity},
+      {3.1, Law::kSingularity, Law::kSingularity},  {2.9, Law::kSingularity, Law::kInvariant},
       {-3.1, Law::kSingularity, Law::kSingularity}, {-2.9, Law::kSingularity, Law::kInvariant},
   };
   for (const Probe& p : probes) {
@@ -167,6 +171,13 @@ TEST_CASE("hysteresis leaves the invariant law at eta bar plus h and the singula
     CHECK(tracked.compute(tracked_state, p.previous, h).input ==
           tracked.command(tracked_state, p.expected));
   }
+}
+
+TEST_CASE("the law's integer values are the documented 0 and 1", "[eta]") {
+  // state.hpp documents kSingularity = 0 and kInvariant = 1; the examples' CSV mode column and
+  // user logs rely on them.
+  CHECK(static_cast<int>(Law::kSingularity) == 0);
+  CHECK(static_cast<int>(Law::kInvariant) == 1);
 }
 
 TEST_CASE("switch log counts every switch and keeps the newest times oldest first", "[loop]") {
@@ -196,4 +207,45 @@ TEST_CASE("switch log counts every switch and keeps the newest times oldest firs
   CHECK(wide.size() == 32);
   CHECK(wide[0] == 8.0);
   CHECK(wide[31] == 39.0);
+}
+
+TEST_CASE("singular term is dropped only where r squared is below the smallest normal number",
+          "[laws]") {
+  // x1 = 2^-511: r^2 = 2^-1022, the smallest normal double, exactly. x3 = 2^-470 gives
+  // eta = 2^41 < 1/eps, so law (6) applies its singular term: u2 = -k2 eta.
+  const KinematicInvariantLawd law;
+  const double x1 = std::ldexp(1.0, -511);
+  const double x3 = std::ldexp(1.0, -470);
+  REQUIRE(x1 * x1 == std::numeric_limits<double>::min());
+  const IntegratorInputd at = law(IntegratorStated(x1, 0.0, x3));
+  CHECK(at[1] == Approx(-law.gains().k2 * std::ldexp(1.0, 41)).epsilon(1e-12));
+  // One ulp below, r^2 is subnormal and the term is dropped: u = -k1 (x1, x2).
+  const double below = std::nextafter(x1, 0.0);
+  REQUIRE(below * below < std::numeric_limits<double>::min());
+  const IntegratorInputd dropped = law(IntegratorStated(below, 0.0, x3));
+  CHECK(dropped[0] == -law.gains().k1 * below);
+  CHECK(dropped[1] == 0.0);
+}
+
+TEMPLATE_TEST_CASE("singular term saturates with the sign of x3 for small x3 too", "[laws]", float,
+                   double) {
+  // |x3| <= 1 with r far below eps |x3|: eta beyond 1/eps, saturated at +-1/eps.
+  using S = TestType;
+  const S eps = std::numeric_limits<S>::epsilon();
+  const KinematicInvariantLaw<S> law;
+  const S r = std::is_same_v<S, float> ? S(1e-15) : S(1e-20);
+  for (const S x3 : {S(0.5), S(1), S(-0.5), S(-1)}) {
+    INFO("x3 " << x3);
+    const IntegratorInput<S> u = law(IntegratorState<S>(r, S(0), x3));
+    CHECK(u[1] == Approx(-law.gains().k2 * (x3 > 0 ? S(1) : S(-1)) / eps).epsilon(1e-5));
+  }
+}
+
+TEST_CASE("a switched law built directly refuses a non-positive eta bar", "[eta]") {
+  using Switched = SwitchedLaw<KinematicInvariantLawd, KinematicSingularityLawd>;
+  for (const double bad : {0.0, -1.0, std::numeric_limits<double>::quiet_NaN()}) {
+    CHECK_THROWS_WITH(Switched(KinematicInvariantLawd{}, KinematicSingularityLawd{}, bad),
+                      Catch::Matchers::Contains("SwitchedLaw::eta_bar"));
+  }
+  CHECK(Switched(KinematicInvariantLawd{}, KinematicSingularityLawd{}, 2.5).eta_bar() == 2.5);
 }

@@ -2,6 +2,8 @@
 // naming the field and the value; Table 1 is accepted; sufficient conditions are reported.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <functional>
 #include <limits>
 #include <optional>
@@ -287,4 +289,101 @@ TEST_CASE("Table 1 values are reachable by name and are the defaults", "[validat
   CHECK(dyn.singularity.ks2 == 0.4);
   CHECK(dyn.singularity.kd == 0.5);
   CHECK(VelocityTrackingParamsd{}.force_gain == 200.0);
+}
+
+TEST_CASE("documented defaults of every parameter struct", "[validation]") {
+  // The values the headers' and README's documentation promise (Table 1 is checked above).
+  const DifferentialDriveParamsd drive;
+  CHECK(drive.wheel_radius == 0.1);
+  CHECK(drive.track_width == 0.5);
+  CHECK(drive.max_wheel_speed == 20.0);
+  CHECK(drive.max_wheel_torque == 5.0);
+  CHECK(drive.mode == LimitMode::kPreserveDirection);
+  const WrenchLimitsd wrench;  // the range of the paper's Fig. 3
+  CHECK(wrench.max_force == 50.0);
+  CHECK(wrench.max_torque == 50.0);
+  CHECK(wrench.mode == LimitMode::kClamp);
+  const VelocityLimitsd velocity;
+  CHECK(velocity.max_speed == 1.0);
+  CHECK(velocity.max_turn_rate == 1.0);
+  CHECK(velocity.mode == LimitMode::kClamp);
+  const ControlLoopParams<double> loop;
+  CHECK(loop.eta_hysteresis == 0.0);
+  CHECK_FALSE(loop.stop_at_goal);
+  const SimulationOptions<double> sim;
+  CHECK(sim.dt == 1e-3);
+  CHECK(sim.duration == 20.0);
+  const SampledSimulationOptions<double> sampled;
+  CHECK(sampled.control_period == 0.01);
+  CHECK(sampled.physics_dt == 1e-3);
+  CHECK(sampled.duration == 30.0);
+  CHECK(kDefaultEtaBar == 3.0);
+  CHECK(KinematicControllerParamsd{}.eta_bar == 3.0);
+  CHECK(DynamicControllerParamsd{}.eta_bar == 3.0);
+  CHECK(VelocityTrackingParamsd{}.torque_gain == 200.0);
+  CHECK_FALSE(VelocityTrackingParamsd{}.limits.has_value());
+  CHECK(DynamicModelParamsd{}.mass == 10.0);
+  CHECK(DynamicModelParamsd{}.inertia == 15.0);
+  CHECK(HeadingTrigd::kMaxSeriesStep == 1.0 / 32);
+  CHECK(HeadingTrigd::kMaxShortSeriesStep == 1.0 / 256);
+}
+
+TEST_CASE("error messages print the value with the 17 digits that round-trip a double",
+          "[validation]") {
+  for (const double value : {-0.1, -2.0 / 3.0, -1e-300, -123456.789}) {
+    char expected[64];
+    std::snprintf(expected, sizeof expected, "%.17g", value);
+    KinematicControllerParamsd p;
+    p.eta_bar = value;
+    try {
+      KinematicControllerd c(p);
+      FAIL("no exception for eta_bar = " << value);
+    } catch (const InvalidParameter& e) {
+      const std::string what = e.what();
+      INFO(what);
+      CHECK(what.find(std::string("KinematicControllerParams::eta_bar = ") + expected + " ") !=
+            std::string::npos);
+      CHECK(std::strtod(expected, nullptr) == value);
+    }
+  }
+}
+
+TEST_CASE("each params struct's own validate checks its nested fields", "[validation]") {
+  // validate() is public: a caller checking parameters before building anything relies on it,
+  // not on the constructors that happen to check again.
+  const auto names = [](auto params, const char* field) {
+    try {
+      params.validate();
+    } catch (const InvalidParameter& e) {
+      return std::string(e.what()).find(field) != std::string::npos;
+    }
+    return false;
+  };
+  KinematicControllerParamsd k;
+  k.invariant.k2 = -1;
+  CHECK(names(k, "KinematicInvariantGains::k2"));
+  k = {};
+  k.singularity.kp = 0;
+  CHECK(names(k, "KinematicSingularityGains::kp"));
+  DynamicControllerParamsd d;
+  d.invariant.k3 = -1;
+  CHECK(names(d, "DynamicInvariantGains::k3"));
+  d = {};
+  d.singularity.kd = 0;
+  CHECK(names(d, "DynamicSingularityGains::kd"));
+  d = {};
+  d.model.inertia = 0;
+  CHECK(names(d, "DynamicModelParams::inertia"));
+  VelocityTrackingParamsd t;
+  t.controller.eta_bar = 0;
+  CHECK(names(t, "KinematicControllerParams::eta_bar"));
+  t = {};
+  t.limits = WrenchLimitsd{1, -1};
+  CHECK(names(t, "WrenchLimits::max_torque"));
+  ControlLoopParams<double> l;
+  l.tolerance.turn_rate = 0;
+  CHECK(names(l, "GoalTolerance::turn_rate"));
+  CHECK_NOTHROW(KinematicControllerParamsd{}.validate());
+  CHECK_NOTHROW(DynamicControllerParamsd{}.validate());
+  CHECK_NOTHROW(VelocityTrackingParamsd{}.validate());
 }

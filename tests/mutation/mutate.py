@@ -215,8 +215,9 @@ def dependencies(args, directory):
 
 def configure_and_build(build, jobs):
     cfg = ["cmake", "-S", ROOT, "-B", build, "-DCMAKE_BUILD_TYPE=MutationTesting",
-           # -O1 with assertions on: Eigen's index checks turn an out-of-range mutant into a kill.
-           "-DCMAKE_CXX_FLAGS_MUTATIONTESTING=-O1", "-DCMAKE_EXPORT_COMPILE_COMMANDS=ON",
+           # -O1 with assertions on: Eigen's index checks and libstdc++'s precondition checks
+           # (std::clamp's lo <= hi, ...) turn a mutant that breaks them into a kill.
+           "-DCMAKE_CXX_FLAGS_MUTATIONTESTING=-O1 -D_GLIBCXX_ASSERTIONS", "-DCMAKE_EXPORT_COMPILE_COMMANDS=ON",
            "-DUNICYCLE_CONTROL_BUILD_EXAMPLES=OFF", "-DUNICYCLE_CONTROL_BUILD_TESTS=ON",
            "-DUNICYCLE_CONTROL_BUILD_BENCHMARKS=OFF", "-DUNICYCLE_CONTROL_SANITIZE=OFF"]
     for cmd in (cfg, ["cmake", "--build", build, "-j", str(jobs)]):
@@ -237,7 +238,8 @@ def main():
     parser.add_argument("--min-score", type=float, help="exit 1 below this score [%%]")
     parser.add_argument("--report", help="write one JSON line per mutant here")
     parser.add_argument("--rerun", metavar="REPORT",
-                        help="only the mutants that survived in this earlier --report")
+                        help="run only what survived in this earlier --report or is new since, "
+                             "and count its other results")
     parser.add_argument("--list", action="store_true", help="list the mutants and stop")
     parser.add_argument("--equivalents", default=os.path.join(HERE, "equivalent.txt"))
     args = parser.parse_args()
@@ -266,15 +268,17 @@ def main():
     if args.rerun:
         with open(args.rerun, encoding="utf-8") as f:
             earlier = {r["id"]: r for r in map(json.loads, f)}
+        # A mutant's id names its line's text: a result is carried over only for a line that
+        # is still there, unchanged. Mutants of new or changed lines are run.
         by_id = {m.ident: m for m in mutants}
-        missing = [i for i in earlier if i not in by_id]
-        if missing or len(earlier) != len(mutants):
-            fail(f"--rerun: {args.rerun} was made from other headers ({len(missing)} of its "
-                 f"mutants no longer exist, {len(mutants)} mutants now, {len(earlier)} there)")
-        carried = [(by_id[i], r) for i, r in earlier.items() if r["status"] != "survived"]
-        mutants = [m for m in mutants if earlier[m.ident]["status"] == "survived"]
-        log(f"--rerun: {len(mutants)} survivors of {args.rerun} run again, "
-            f"{len(carried)} results carried over")
+        gone = [i for i in earlier if i not in by_id]
+        carried = [(by_id[i], r) for i, r in earlier.items()
+                   if i in by_id and r["status"] != "survived"]
+        kept = {m.ident for m, _ in carried}
+        mutants = [m for m in mutants if m.ident not in kept]
+        log(f"--rerun: {len(mutants)} mutants run (survivors of {args.rerun} and new lines), "
+            f"{len(carried)} results carried over, {len(gone)} of its mutants gone with their "
+            f"lines")
     equivalents = load_equivalents(args.equivalents)
     if args.list:
         for m in mutants:
@@ -391,6 +395,9 @@ def main():
     log(f"running {len(mutants)} of {total} mutants on {args.jobs} workers ...")
     results = []
     report = open(args.report, "w", encoding="utf-8") if args.report else None
+    if report:
+        for _, r in carried:
+            report.write(json.dumps(dict(r, carried=True)) + "\n")
     with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
         futures = {pool.submit(evaluate, m): m for m in mutants}
         done = 0

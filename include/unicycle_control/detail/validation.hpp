@@ -34,12 +34,4 @@ void require_non_negative(const char* field, const Scalar& value) {
   }
 }
 
-/// @throws InvalidParameter unless @p value is finite.
-template <typename Scalar>
-void require_finite(const char* field, const Scalar& value) {
-  if (!is_finite(value)) {
-    throw InvalidParameter(field, format_value(value), "must be finite");
-  }
-}
-
 }  // namespace unicycle_control::detail
