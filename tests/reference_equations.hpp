@@ -31,8 +31,13 @@ inline Vec5 double_integrator(const Vec5& s) {
   return {x[0], x[1], x[2], s[4], s[3] - s[4] * z[2]};
 }
 
-// η = x3 / √(x1² + x2²), for r > 0.
-inline double eta(double x1, double x2, double x3) { return x3 / std::hypot(x1, x2); }
+// η = x3 / √(x1² + x2²); ±∞ on the singular set r = 0, x3 ≠ 0 (no division by zero there), and
+// 0 at the origin, where the controllers act with the invariant law.
+inline double eta(double x1, double x2, double x3) {
+  const double r = std::hypot(x1, x2);
+  if (r == 0) return x3 == 0 ? 0.0 : std::copysign(HUGE_VAL, x3);
+  return x3 / r;
+}
 
 // Law (6).
 inline Vec2 law6(double k1, double k2, const Vec3& x) {
