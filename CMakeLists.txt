@@ -1,5 +1,13 @@
 cmake_minimum_required(VERSION 3.21)
-project(unicycle_control VERSION 0.1.0
+
+# The version is written once, in the header that consumers without CMake also get.
+file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/include/unicycle_control/version.hpp version_defines
+  REGEX "^#define UNICYCLE_CONTROL_VERSION_(MAJOR|MINOR|PATCH) ")
+foreach(line IN LISTS version_defines)
+  string(REGEX MATCH "VERSION_([A-Z]+) +([0-9]+)" _ "${line}")
+  set(version_${CMAKE_MATCH_1} ${CMAKE_MATCH_2})
+endforeach()
+project(unicycle_control VERSION ${version_MAJOR}.${version_MINOR}.${version_PATCH}
   DESCRIPTION "DeVon & Bretl (IROS 2007) unicycle controllers, header-only, on Eigen"
   LANGUAGES CXX)
 
@@ -14,14 +22,10 @@ option(UNICYCLE_CONTROL_SANITIZE "Build tests and examples with ASan + UBSan, no
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
-configure_file(cmake/version.hpp.in
-  ${PROJECT_BINARY_DIR}/include/unicycle_control/version.hpp @ONLY)
-
 add_library(unicycle_control INTERFACE)
 add_library(unicycle_control::unicycle_control ALIAS unicycle_control)
 target_include_directories(unicycle_control INTERFACE
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
-  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(unicycle_control INTERFACE Eigen3::Eigen)
 target_compile_features(unicycle_control INTERFACE cxx_std_17)
@@ -30,8 +34,6 @@ target_compile_features(unicycle_control INTERFACE cxx_std_17)
 set(UNICYCLE_CONTROL_CMAKE_DIR ${CMAKE_INSTALL_DATADIR}/cmake/unicycle_control)
 install(TARGETS unicycle_control EXPORT unicycle_control_targets)
 install(DIRECTORY include/unicycle_control DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(FILES ${PROJECT_BINARY_DIR}/include/unicycle_control/version.hpp
-  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/unicycle_control)
 install(EXPORT unicycle_control_targets
   NAMESPACE unicycle_control::
   DESTINATION ${UNICYCLE_CONTROL_CMAKE_DIR})
