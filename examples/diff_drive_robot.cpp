@@ -113,9 +113,9 @@ const char* law_name(uc::Law law) {
 
 template <typename Controller>
 int run(const Options& o, const typename Controller::Params& params) {
-  uc::ControlLoopParams<double> loop_params;
-  loop_params.eta_hysteresis = o.eta_hysteresis;
-  uc::ControlLoop<Controller> loop(params, loop_params);
+  typename Controller::Params with_hysteresis = params;
+  Controller::Spec::switched(with_hysteresis).eta_hysteresis = o.eta_hysteresis;
+  uc::ControlLoop<Controller> loop(with_hysteresis);
   loop.set_goal(*o.goal);
   uc::DifferentialDriveParamsd drive_params;
   drive_params.max_wheel_torque = o.max_wheel_torque;
@@ -152,8 +152,8 @@ int run(const Options& o, const typename Controller::Params& params) {
     measured[1] += o.noise_position * unit(gen);
     measured[2] += o.noise_heading * unit(gen);
     const auto out = loop.update(t, measured);
-    const uc::WheelPair<double> wanted = drive.wheel_torques(out.command);
-    const uc::WheelPair<double> torques = drive.limit_torques(wanted);
+    const uc::WheelTorquesd wanted = drive.wheel_torques(out.command);
+    const uc::WheelTorquesd torques = drive.limit_torques(wanted);
     saturated += (torques - wanted).norm() > 1e-12 ? 1 : 0;
     peak_torque = std::max(peak_torque, torques.cwiseAbs().maxCoeff());
     const uc::Wrenchd applied = drive.wrench(torques);

@@ -173,9 +173,9 @@ Result run_one(const Options& o, Scenario scenario, const typename Controller::P
     plant.inertia *= 0.7 + 0.6 * unit(gen);
   }
   const uc::DynamicModeld model(plant);
-  uc::ControlLoopParams<double> loop_params;
-  loop_params.eta_hysteresis = o.eta_hysteresis;
-  uc::ControlLoop<Controller> loop(params, loop_params);
+  typename Controller::Params with_hysteresis = params;
+  Controller::Spec::switched(with_hysteresis).eta_hysteresis = o.eta_hysteresis;
+  uc::ControlLoop<Controller> loop(with_hysteresis);
   const double period = scenario == Scenario::kSampling50ms ? 0.05 : 0.01;
   const long substeps = std::lround(period / kPhysicsDt);
   const long updates = std::lround(o.duration / period);

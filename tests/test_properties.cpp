@@ -99,7 +99,7 @@ TEST_CASE("property limits are respected and keep the direction when asked", "[p
         p.mode = *rc::gen::element(LimitMode::kClamp, LimitMode::kPreserveDirection);
         const DifferentialDrived drive(p);
         const Wrenchd w(*in_range(-1e3, 1e3), *in_range(-1e3, 1e3));
-        const WheelPair<double> tau = drive.wheel_torques(drive.achievable_wrench(w));
+        const WheelTorquesd tau = drive.wheel_torques(drive.achievable_wrench(w));
         RC_ASSERT(tau.cwiseAbs().maxCoeff() <= p.max_wheel_torque * (1 + 1e-12));
       },
       /*verbose=*/true);

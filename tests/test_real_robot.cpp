@@ -126,11 +126,11 @@ TEMPLATE_TEST_CASE("differential drive transforms round-trip and match hand valu
   p.track_width = S(0.5);
   const DifferentialDrive<S> drive(p);
   // v = 1, omega = 2: wheels at (1 - 0.5) / 0.1 = 5 and (1 + 0.5) / 0.1 = 15 rad/s.
-  const WheelPair<S> w = drive.wheel_speeds(Velocity<S>(S(1), S(2)));
+  const WheelSpeeds<S> w = drive.wheel_speeds(Velocity<S>(S(1), S(2)));
   CHECK(std::abs(w[wheel_index::kLeft] - S(5)) < S(1e-5));
   CHECK(std::abs(w[wheel_index::kRight] - S(15)) < S(1e-5));
   // F = 10 N, N = 2 N m: tau = 0.05 (10 -+ 8) = (0.1, 0.9) N m.
-  const WheelPair<S> tau = drive.wheel_torques(Wrench<S>(S(10), S(2)));
+  const WheelTorques<S> tau = drive.wheel_torques(Wrench<S>(S(10), S(2)));
   CHECK(std::abs(tau[wheel_index::kLeft] - S(0.1)) < S(1e-5));
   CHECK(std::abs(tau[wheel_index::kRight] - S(0.9)) < S(1e-5));
   auto gen = test_support::rng(23);
@@ -141,10 +141,11 @@ TEMPLATE_TEST_CASE("differential drive transforms round-trip and match hand valu
     const auto wrench = test_support::uniform<Wrench<S>>(gen, -30, 30);
     CHECK((drive.wrench(drive.wheel_torques(wrench)) - wrench).norm() <
           S(200) * test_support::tight<S>());
-    const auto wheels = test_support::uniform<WheelPair<S>>(gen, -30, 30);
-    CHECK((drive.wheel_speeds(drive.velocity(wheels)) - wheels).norm() <
+    const auto speeds = test_support::uniform<WheelSpeeds<S>>(gen, -30, 30);
+    CHECK((drive.wheel_speeds(drive.velocity(speeds)) - speeds).norm() <
           S(200) * test_support::tight<S>());
-    CHECK((drive.wheel_torques(drive.wrench(wheels)) - wheels).norm() <
+    const auto torques = test_support::uniform<WheelTorques<S>>(gen, -30, 30);
+    CHECK((drive.wheel_torques(drive.wrench(torques)) - torques).norm() <
           S(200) * test_support::tight<S>());
   }
 }
@@ -284,9 +285,9 @@ TEST_CASE("hysteresis off is the paper's rule and on suppresses chatter", "[loop
     return pose_from_integrator(x);
   };
   ControlLoop<KinematicControllerd> plain;
-  ControlLoopParams<double> with_h;
+  KinematicControllerParamsd with_h;
   with_h.eta_hysteresis = 0.5;
-  ControlLoop<KinematicControllerd> hysteretic({}, with_h);
+  ControlLoop<KinematicControllerd> hysteretic(with_h);
   const KinematicControllerd paper;
   for (int k = 0; k < 20; ++k) {
     const Posed pose = state_with_eta(k % 2 == 0 ? 2.9 : 3.1);

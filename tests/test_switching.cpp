@@ -14,6 +14,7 @@
 #include "unicycle_control/kinematic_laws.hpp"
 #include "unicycle_control/singularity_measure.hpp"
 #include "unicycle_control/switch_log.hpp"
+#include "unicycle_control/switched_law.hpp"
 #include "unicycle_control/transforms.hpp"
 #include "unicycle_control/velocity_tracking.hpp"
 
@@ -132,13 +133,23 @@ TEST_CASE(
   const double h = 0.5;
   KinematicControllerParamsd kp;
   kp.eta_bar = 3;
+  kp.eta_hysteresis = h;
   const KinematicControllerd kinematic(kp);
   DynamicControllerParamsd dp;
   dp.eta_bar = 3;
+  dp.eta_hysteresis = h;
   const DynamicControllerd dynamic(dp);
   VelocityTrackingParamsd tp;
   tp.controller.eta_bar = 3;
+  tp.controller.eta_hysteresis = h;
   const TrackedKinematicControllerd tracked(tp);
+  // The same controllers with h = 0.
+  kp.eta_hysteresis = 0;
+  dp.eta_hysteresis = 0;
+  tp.controller.eta_hysteresis = 0;
+  const KinematicControllerd kinematic0(kp);
+  const DynamicControllerd dynamic0(dp);
+  const TrackedKinematicControllerd tracked0(tp);
 
   struct Probe {
     double eta;
@@ -154,21 +165,25 @@ TEST_CASE(
   for (const Probe& p : probes) {
     INFO("eta " << p.eta << " previous " << static_cast<int>(p.previous));
     const Posed pose = pose_from_integrator(at_eta(p.eta));
-    CHECK(kinematic.compute(pose, p.previous, h).law == p.expected);
+    CHECK(kinematic.compute(pose, p.previous).law == p.expected);
     const DynamicStated state = dynamic_at_eta(p.eta);
-    CHECK(dynamic.compute(state, p.previous, h).law == p.expected);
+    CHECK(dynamic.compute(state, p.previous).law == p.expected);
     DynamicStated tracked_state;
     tracked_state << pose, 0.3, -0.1;
-    CHECK(tracked.compute(tracked_state, p.previous, h).law == p.expected);
-    // With h = 0 every controller follows the memoryless rule whatever came before.
+    CHECK(tracked.compute(tracked_state, p.previous).law == p.expected);
+    // The memoryless form ignores the hysteresis; with h = 0 every controller follows the
+    // memoryless rule whatever came before.
     const Law memoryless = std::abs(p.eta) >= 3 ? Law::kSingularity : Law::kInvariant;
-    CHECK(kinematic.compute(pose, p.previous, 0.0).law == memoryless);
-    CHECK(dynamic.compute(state, p.previous, 0.0).law == memoryless);
-    CHECK(tracked.compute(tracked_state, p.previous, 0.0).law == memoryless);
+    CHECK(kinematic.compute(pose).law == memoryless);
+    CHECK(dynamic.compute(state).law == memoryless);
+    CHECK(tracked.compute(tracked_state).law == memoryless);
+    CHECK(kinematic0.compute(pose, p.previous).law == memoryless);
+    CHECK(dynamic0.compute(state, p.previous).law == memoryless);
+    CHECK(tracked0.compute(tracked_state, p.previous).law == memoryless);
     // The command is the chosen law's.
-    CHECK(kinematic.compute(pose, p.previous, h).input == kinematic.command(pose, p.expected));
-    CHECK(dynamic.compute(state, p.previous, h).input == dynamic.command(state, p.expected));
-    CHECK(tracked.compute(tracked_state, p.previous, h).input ==
+    CHECK(kinematic.compute(pose, p.previous).input == kinematic.command(pose, p.expected));
+    CHECK(dynamic.compute(state, p.previous).input == dynamic.command(state, p.expected));
+    CHECK(tracked.compute(tracked_state, p.previous).input ==
           tracked.command(tracked_state, p.expected));
   }
 }

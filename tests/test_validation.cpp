@@ -211,17 +211,34 @@ TEMPLATE_TEST_CASE("every parameter rejects non-finite zero and negative values"
 TEMPLATE_TEST_CASE("eta hysteresis accepts zero and rejects negative and non-finite values",
                    "[validation]", float, double) {
   using S = TestType;
-  const auto make = [](S h) {
-    ControlLoopParams<S> p;
+  // The hysteresis belongs to each controller's switch; the tracked controller's is its
+  // kinematic controller's.
+  const auto kinematic = [](S h) {
+    KinematicControllerParams<S> p;
     p.eta_hysteresis = h;
-    ControlLoop<DynamicController<S>> loop({}, p);
+    ControlLoop<KinematicController<S>> loop(p);
   };
-  CHECK_NOTHROW(make(S(0)));  // the boundary: the paper's memoryless switch
-  CHECK_NOTHROW(make(S(-0.0)));
-  CHECK_NOTHROW(make(std::numeric_limits<S>::max()));
+  const auto dynamic = [](S h) {
+    DynamicControllerParams<S> p;
+    p.eta_hysteresis = h;
+    ControlLoop<DynamicController<S>> loop(p);
+  };
+  const auto tracked = [](S h) {
+    VelocityTrackingParams<S> p;
+    p.controller.eta_hysteresis = h;
+    ControlLoop<TrackedKinematicController<S>> loop(p);
+  };
+  for (S ok : {S(0), S(-0.0), std::numeric_limits<S>::max()}) {  // 0: the paper's switch
+    CHECK_NOTHROW(kinematic(ok));
+    CHECK_NOTHROW(dynamic(ok));
+    CHECK_NOTHROW(tracked(ok));
+  }
   for (S bad : {-std::numeric_limits<S>::denorm_min(), S(-1), std::numeric_limits<S>::quiet_NaN(),
                 std::numeric_limits<S>::infinity(), -std::numeric_limits<S>::infinity()}) {
-    CHECK_THROWS_WITH(make(bad), Catch::Matchers::Contains("ControlLoopParams::eta_hysteresis"));
+    using Catch::Matchers::Contains;
+    CHECK_THROWS_WITH(kinematic(bad), Contains("KinematicControllerParams::eta_hysteresis"));
+    CHECK_THROWS_WITH(dynamic(bad), Contains("DynamicControllerParams::eta_hysteresis"));
+    CHECK_THROWS_WITH(tracked(bad), Contains("KinematicControllerParams::eta_hysteresis"));
   }
 }
 
@@ -308,8 +325,9 @@ TEST_CASE("documented defaults of every parameter struct", "[validation]") {
   CHECK(velocity.max_turn_rate == 1.0);
   CHECK(velocity.mode == LimitMode::kClamp);
   const ControlLoopParams<double> loop;
-  CHECK(loop.eta_hysteresis == 0.0);
   CHECK_FALSE(loop.stop_at_goal);
+  CHECK(KinematicControllerParamsd{}.eta_hysteresis == 0.0);  // the paper's memoryless switch
+  CHECK(DynamicControllerParamsd{}.eta_hysteresis == 0.0);
   const SimulationOptions<double> sim;
   CHECK(sim.dt == 1e-3);
   CHECK(sim.duration == 20.0);

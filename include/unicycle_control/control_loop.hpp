@@ -3,13 +3,16 @@
 /// state, it returns the command to hold until the next call (zero-order hold).
 ///
 /// It drives the robot to a goal pose (goal_frame.hpp), keeps the active law, the switch count
-/// and recent switch times, optionally adds hysteresis to the η switch, and tells when the goal
-/// is reached. update() never allocates and never throws; a non-finite measurement gives a zero
-/// command and LoopStatus::kInvalidMeasurement, never a NaN command.
+/// and recent switch times (the previous law is what the controller's hysteresis needs), and
+/// tells when the goal is reached. update() never allocates and never throws; a non-finite
+/// measurement gives a zero command and LoopStatus::kInvalidMeasurement, never a NaN command.
 #pragma once
+
+#include "unicycle_control/detail/aliases.hpp"
 
 #include <cmath>
 #include <optional>
+#include <type_traits>
 
 #include "unicycle_control/control_output.hpp"
 #include "unicycle_control/detail/numeric.hpp"
@@ -38,23 +41,18 @@ struct GoalTolerance {
   }
 };
 
-/// @brief Behaviour of a ControlLoop beyond the controller's own parameters.
+/// @brief Behaviour of a ControlLoop beyond the controller's own parameters (the η switch's
+/// hysteresis is the controller's: `eta_hysteresis` in its Params).
 template <typename Scalar>
 struct ControlLoopParams {
-  GoalTolerance<Scalar> tolerance;
-  /// Hysteresis h on the η switch [-], ≥ 0: the invariant law is left only at |η| ≥ η̄ + h.
-  /// 0 (default) is the paper's memoryless switch.
-  Scalar eta_hysteresis = Scalar(0);
+  GoalTolerance<Scalar> tolerance;  ///< when the goal counts as reached
   /// Once the goal is reached, command zero until reset() or set_goal(). Off by default: the
   /// law's command is already small there, and a zero wrench lets a dynamic robot coast (the
   /// model has no friction); turn it on for a kinematic base, or one that brakes when idle.
   bool stop_at_goal = false;
 
   /// @throws InvalidParameter naming the first invalid field.
-  void validate() const {
-    tolerance.validate();
-    detail::require_non_negative("ControlLoopParams::eta_hysteresis", eta_hysteresis);
-  }
+  void validate() const { tolerance.validate(); }
 };
 
 /// @brief What the last update() did.
@@ -78,7 +76,8 @@ class ControlLoop {
   using Input = typename Controller::Input;
   using Scalar = typename State::Scalar;
   using Limits = typename Controller::Limits;
-  static constexpr bool kHasVelocities = State::RowsAtCompileTime == 5;
+  /// Whether the state carries (v, ω), which the goal tolerance then bounds too.
+  static constexpr bool kHasVelocities = std::is_same_v<State, DynamicState<Scalar>>;
 
   /// @brief The result of one update().
   struct Output {
@@ -88,13 +87,13 @@ class ControlLoop {
   };
 
   /// @param controller the controller's parameters (gains, η̄, model)
-  /// @param params tolerances, hysteresis, stopping
+  /// @param params tolerances, stopping
   /// @param limits optional bounds applied to every command
   /// @throws InvalidParameter if any parameter is invalid.
   explicit ControlLoop(const typename Controller::Params& controller = {},
                        const ControlLoopParams<Scalar>& params = {},
                        const std::optional<Limits>& limits = std::nullopt)
-      : controller_(controller), params_((params.validate(), params)), limits_(limits) {
+      : controller_(controller), params_(detail::validated(params)), limits_(limits) {
     if (limits_) limits_->validate();
   }
 
@@ -144,8 +143,7 @@ class ControlLoop {
     }
 
     const ControlOutput<Input> out =
-        started_ ? controller_.compute(relative, law_, params_.eta_hysteresis)
-                 : controller_.compute(relative);
+        started_ ? controller_.compute(relative, law_) : controller_.compute(relative);
     if (started_ && out.law != law_) log_.record(t);
     started_ = true;
     law_ = out.law;
@@ -206,5 +204,8 @@ class ControlLoop {
   Scalar last_theta_ = Scalar(0);
   SwitchLog<Scalar> log_;
 };
+
+UNICYCLE_CONTROL_SCALAR_ALIASES(GoalTolerance);
+UNICYCLE_CONTROL_SCALAR_ALIASES(ControlLoopParams);
 
 }  // namespace unicycle_control

@@ -13,11 +13,23 @@
 
 namespace unicycle_control {
 
-/// @brief (left, right) wheel quantities: angular speeds [rad/s] or torques [N m].
-template <typename Scalar>
-using WheelPair = Eigen::Matrix<Scalar, 2, 1>;
+namespace quantity {
+struct WheelSpeeds;
+struct WheelTorques;
+}  // namespace quantity
 
-/// @brief Indices into WheelPair.
+/// @brief (φ̇L, φ̇R): left and right wheel angular speeds [rad/s].
+template <typename Scalar>
+using WheelSpeeds = TaggedVector<quantity::WheelSpeeds, Scalar, 2>;
+
+/// @brief (τL, τR): left and right wheel torques [N m].
+template <typename Scalar>
+using WheelTorques = TaggedVector<quantity::WheelTorques, Scalar, 2>;
+
+UNICYCLE_CONTROL_SCALAR_ALIASES(WheelSpeeds);
+UNICYCLE_CONTROL_SCALAR_ALIASES(WheelTorques);
+
+/// @brief Indices into WheelSpeeds and WheelTorques.
 namespace wheel_index {
 inline constexpr int kLeft = 0;
 inline constexpr int kRight = 1;
@@ -49,18 +61,18 @@ class DifferentialDrive {
   using Params = DifferentialDriveParams<Scalar>;
 
   /// @throws InvalidParameter if @p params is invalid.
-  explicit DifferentialDrive(const Params& params = {}) : params_(params) { params_.validate(); }
+  explicit DifferentialDrive(const Params& params = {}) : params_(detail::validated(params)) {}
 
   /// @brief (v, ω) → (φ̇L, φ̇R) = ((v − ω b/2) / r, (v + ω b/2) / r).
-  WheelPair<Scalar> wheel_speeds(const Velocity<Scalar>& velocity) const noexcept {
+  WheelSpeeds<Scalar> wheel_speeds(const Velocity<Scalar>& velocity) const noexcept {
     const Scalar v = velocity[input_index::kLinear];
     const Scalar half_turn = velocity[input_index::kAngular] * params_.track_width / Scalar(2);
-    return WheelPair<Scalar>((v - half_turn) / params_.wheel_radius,
-                             (v + half_turn) / params_.wheel_radius);
+    return WheelSpeeds<Scalar>((v - half_turn) / params_.wheel_radius,
+                               (v + half_turn) / params_.wheel_radius);
   }
 
   /// @brief (φ̇L, φ̇R) → (v, ω).
-  Velocity<Scalar> velocity(const WheelPair<Scalar>& speeds) const noexcept {
+  Velocity<Scalar> velocity(const WheelSpeeds<Scalar>& speeds) const noexcept {
     const Scalar left = speeds[wheel_index::kLeft];
     const Scalar right = speeds[wheel_index::kRight];
     return Velocity<Scalar>(params_.wheel_radius * (right + left) / Scalar(2),
@@ -68,15 +80,15 @@ class DifferentialDrive {
   }
 
   /// @brief (F, N) → (τL, τR) = (r/2 (F − 2N/b), r/2 (F + 2N/b)).
-  WheelPair<Scalar> wheel_torques(const Wrench<Scalar>& wrench) const noexcept {
+  WheelTorques<Scalar> wheel_torques(const Wrench<Scalar>& wrench) const noexcept {
     const Scalar f = wrench[input_index::kLinear];
     const Scalar n = Scalar(2) * wrench[input_index::kAngular] / params_.track_width;
     const Scalar half_r = params_.wheel_radius / Scalar(2);
-    return WheelPair<Scalar>(half_r * (f - n), half_r * (f + n));
+    return WheelTorques<Scalar>(half_r * (f - n), half_r * (f + n));
   }
 
   /// @brief (τL, τR) → (F, N).
-  Wrench<Scalar> wrench(const WheelPair<Scalar>& torques) const noexcept {
+  Wrench<Scalar> wrench(const WheelTorques<Scalar>& torques) const noexcept {
     const Scalar left = torques[wheel_index::kLeft];
     const Scalar right = torques[wheel_index::kRight];
     return Wrench<Scalar>(
@@ -86,13 +98,13 @@ class DifferentialDrive {
 
   /// @brief Wheel speeds inside ±max_wheel_speed. kPreserveDirection scales both wheels by one
   /// factor, which keeps the direction of (v, ω) (the map is linear); kClamp clamps each.
-  WheelPair<Scalar> limit_speeds(const WheelPair<Scalar>& speeds) const noexcept {
+  WheelSpeeds<Scalar> limit_speeds(const WheelSpeeds<Scalar>& speeds) const noexcept {
     return detail::limit_pair(speeds, params_.max_wheel_speed, params_.max_wheel_speed,
                               params_.mode);
   }
 
   /// @brief Wheel torques inside ±max_wheel_torque, keeping the direction of (F, N) or clamping.
-  WheelPair<Scalar> limit_torques(const WheelPair<Scalar>& torques) const noexcept {
+  WheelTorques<Scalar> limit_torques(const WheelTorques<Scalar>& torques) const noexcept {
     return detail::limit_pair(torques, params_.max_wheel_torque, params_.max_wheel_torque,
                               params_.mode);
   }
@@ -113,9 +125,7 @@ class DifferentialDrive {
   Params params_;
 };
 
-using DifferentialDriveParamsd = DifferentialDriveParams<double>;
-using DifferentialDriveParamsf = DifferentialDriveParams<float>;
-using DifferentialDrived = DifferentialDrive<double>;
-using DifferentialDrivef = DifferentialDrive<float>;
+UNICYCLE_CONTROL_SCALAR_ALIASES(DifferentialDriveParams);
+UNICYCLE_CONTROL_SCALAR_ALIASES(DifferentialDrive);
 
 }  // namespace unicycle_control

@@ -3,6 +3,7 @@
 /// invariant-manifold law (8) and the singularity law (9).
 #pragma once
 
+#include "unicycle_control/detail/aliases.hpp"
 #include "unicycle_control/detail/inline.hpp"
 #include "unicycle_control/detail/numeric.hpp"
 #include "unicycle_control/detail/validation.hpp"
@@ -57,14 +58,20 @@ class DynamicInvariantLaw {
   using Gains = DynamicInvariantGains<Scalar>;
 
   /// @throws InvalidParameter if @p gains is invalid.
-  explicit DynamicInvariantLaw(const Gains& gains = {}) : gains_(gains) { gains_.validate(); }
+  explicit DynamicInvariantLaw(const Gains& gains = {}) : gains_(detail::validated(gains)) {}
 
   /// @param rho (x1, x2, x3, ẋ1, ẋ2)
   /// @return (u1, u2)
   UNICYCLE_CONTROL_INLINE Input operator()(const State& rho) const noexcept {
+    return evaluate(gains_, rho);
+  }
+
+  /// @brief The law with @p gains that the caller has validated (a controller stores its
+  /// gains once, in its parameters, and calls this).
+  UNICYCLE_CONTROL_INLINE static Input evaluate(const Gains& gains, const State& rho) noexcept {
     const detail::SingularTerm<Scalar> s = detail::singular_term(rho[0], rho[1], rho[2]);
-    return Input(-gains_.k1 * rho[0] - gains_.k2 * rho[3] + gains_.k3 * s.t2,
-                 -gains_.k1 * rho[1] - gains_.k2 * rho[4] - gains_.k3 * s.t1);
+    return Input(-gains.k1 * rho[0] - gains.k2 * rho[3] + gains.k3 * s.t2,
+                 -gains.k1 * rho[1] - gains.k2 * rho[4] - gains.k3 * s.t1);
   }
 
   const Gains& gains() const noexcept { return gains_; }
@@ -85,13 +92,19 @@ class DynamicSingularityLaw {
   using Gains = DynamicSingularityGains<Scalar>;
 
   /// @throws InvalidParameter if @p gains is invalid.
-  explicit DynamicSingularityLaw(const Gains& gains = {}) : gains_(gains) { gains_.validate(); }
+  explicit DynamicSingularityLaw(const Gains& gains = {}) : gains_(detail::validated(gains)) {}
 
   /// @param rho (x1, x2, x3, ẋ1, ẋ2)
   /// @return (u1, u2)
   UNICYCLE_CONTROL_INLINE Input operator()(const State& rho) const noexcept {
-    return Input(gains_.ks2 * rho[3] + gains_.ks1 * rho[0] + gains_.kd,
-                 gains_.ks2 * rho[4] + gains_.ks1 * rho[1] + gains_.kd);
+    return evaluate(gains_, rho);
+  }
+
+  /// @brief The law with @p gains that the caller has validated (a controller stores its
+  /// gains once, in its parameters, and calls this).
+  UNICYCLE_CONTROL_INLINE static Input evaluate(const Gains& gains, const State& rho) noexcept {
+    return Input(gains.ks2 * rho[3] + gains.ks1 * rho[0] + gains.kd,
+                 gains.ks2 * rho[4] + gains.ks1 * rho[1] + gains.kd);
   }
 
   const Gains& gains() const noexcept { return gains_; }
@@ -100,13 +113,9 @@ class DynamicSingularityLaw {
   Gains gains_;
 };
 
-using DynamicInvariantGainsd = DynamicInvariantGains<double>;
-using DynamicInvariantGainsf = DynamicInvariantGains<float>;
-using DynamicSingularityGainsd = DynamicSingularityGains<double>;
-using DynamicSingularityGainsf = DynamicSingularityGains<float>;
-using DynamicInvariantLawd = DynamicInvariantLaw<double>;
-using DynamicInvariantLawf = DynamicInvariantLaw<float>;
-using DynamicSingularityLawd = DynamicSingularityLaw<double>;
-using DynamicSingularityLawf = DynamicSingularityLaw<float>;
+UNICYCLE_CONTROL_SCALAR_ALIASES(DynamicInvariantGains);
+UNICYCLE_CONTROL_SCALAR_ALIASES(DynamicSingularityGains);
+UNICYCLE_CONTROL_SCALAR_ALIASES(DynamicInvariantLaw);
+UNICYCLE_CONTROL_SCALAR_ALIASES(DynamicSingularityLaw);
 
 }  // namespace unicycle_control

@@ -3,27 +3,15 @@
 #pragma once
 
 #include <cmath>
+#include "unicycle_control/detail/aliases.hpp"
 #include "unicycle_control/detail/inline.hpp"
 
 #include "unicycle_control/detail/validation.hpp"
+#include "unicycle_control/dynamic_model_params.hpp"
 #include "unicycle_control/heading_trig.hpp"
 #include "unicycle_control/state.hpp"
-#include "unicycle_control/table1.hpp"
 
 namespace unicycle_control {
-
-/// @brief Mass and inertia of the dynamic unicycle (defaults: Table 1).
-template <typename Scalar>
-struct DynamicModelParams {
-  Scalar mass = Scalar(table1::kMass);        ///< m [kg], > 0
-  Scalar inertia = Scalar(table1::kInertia);  ///< I [kg m²] about the vertical axis, > 0
-
-  /// @throws InvalidParameter if mass or inertia is non-finite or not positive.
-  void validate() const {
-    detail::require_positive("DynamicModelParams::mass", mass);
-    detail::require_positive("DynamicModelParams::inertia", inertia);
-  }
-};
 
 /// @brief Dynamic unicycle (1a)+(1b): ẋ = v cos θ, ẏ = v sin θ, θ̇ = ω, m v̇ = F, I ω̇ = N.
 template <typename Scalar>
@@ -34,7 +22,7 @@ class DynamicModel {
 
   /// @throws InvalidParameter if @p params is invalid.
   explicit DynamicModel(const DynamicModelParams<Scalar>& params = {})
-      : params_((params.validate(), params)),
+      : params_(detail::validated(params)),
         inverse_mass_(Scalar(1) / params.mass),
         inverse_inertia_(Scalar(1) / params.inertia) {}
 
@@ -67,9 +55,6 @@ class DynamicModel {
   Scalar inverse_inertia_;
 };
 
-using DynamicModelParamsd = DynamicModelParams<double>;
-using DynamicModelParamsf = DynamicModelParams<float>;
-using DynamicModeld = DynamicModel<double>;
-using DynamicModelf = DynamicModel<float>;
+UNICYCLE_CONTROL_SCALAR_ALIASES(DynamicModel);
 
 }  // namespace unicycle_control

@@ -6,6 +6,8 @@
 /// need no transforming back.
 #pragma once
 
+#include "unicycle_control/detail/aliases.hpp"
+
 #include <cmath>
 
 #include "unicycle_control/state.hpp"
@@ -75,5 +77,7 @@ DynamicState<Scalar> to_goal_frame(const DynamicState<Scalar>& state,
                                    const Pose<Scalar>& goal) noexcept {
   return GoalFrame<Scalar>(goal).relative(state);
 }
+
+UNICYCLE_CONTROL_SCALAR_ALIASES(GoalFrame);
 
 }  // namespace unicycle_control

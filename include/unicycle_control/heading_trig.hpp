@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cmath>
+#include "unicycle_control/detail/aliases.hpp"
 
 #include "unicycle_control/detail/inline.hpp"
 
@@ -67,7 +68,6 @@ struct HeadingTrig {
   }
 };
 
-using HeadingTrigd = HeadingTrig<double>;
-using HeadingTrigf = HeadingTrig<float>;
+UNICYCLE_CONTROL_SCALAR_ALIASES(HeadingTrig);
 
 }  // namespace unicycle_control

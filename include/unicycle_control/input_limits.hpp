@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include "unicycle_control/detail/aliases.hpp"
 
 #include "unicycle_control/detail/validation.hpp"
 #include "unicycle_control/state.hpp"
@@ -81,9 +82,7 @@ Velocity<Scalar> limit(const Velocity<Scalar>& velocity,
   return detail::limit_pair(velocity, limits.max_speed, limits.max_turn_rate, limits.mode);
 }
 
-using WrenchLimitsd = WrenchLimits<double>;
-using WrenchLimitsf = WrenchLimits<float>;
-using VelocityLimitsd = VelocityLimits<double>;
-using VelocityLimitsf = VelocityLimits<float>;
+UNICYCLE_CONTROL_SCALAR_ALIASES(WrenchLimits);
+UNICYCLE_CONTROL_SCALAR_ALIASES(VelocityLimits);
 
 }  // namespace unicycle_control

@@ -3,6 +3,7 @@
 /// law (6) and the singularity law (7).
 #pragma once
 
+#include "unicycle_control/detail/aliases.hpp"
 #include "unicycle_control/detail/inline.hpp"
 #include "unicycle_control/detail/numeric.hpp"
 #include "unicycle_control/detail/validation.hpp"
@@ -54,13 +55,19 @@ class KinematicInvariantLaw {
   using Gains = KinematicInvariantGains<Scalar>;
 
   /// @throws InvalidParameter if @p gains is invalid.
-  explicit KinematicInvariantLaw(const Gains& gains = {}) : gains_(gains) { gains_.validate(); }
+  explicit KinematicInvariantLaw(const Gains& gains = {}) : gains_(detail::validated(gains)) {}
 
   /// @param x (x1, x2, x3)
   /// @return (u1, u2)
   UNICYCLE_CONTROL_INLINE Input operator()(const State& x) const noexcept {
+    return evaluate(gains_, x);
+  }
+
+  /// @brief The law with @p gains that the caller has validated (a controller stores its
+  /// gains once, in its parameters, and calls this).
+  UNICYCLE_CONTROL_INLINE static Input evaluate(const Gains& gains, const State& x) noexcept {
     const detail::SingularTerm<Scalar> s = detail::singular_term(x[0], x[1], x[2]);
-    return Input(-gains_.k1 * x[0] + gains_.k2 * s.t2, -gains_.k1 * x[1] - gains_.k2 * s.t1);
+    return Input(-gains.k1 * x[0] + gains.k2 * s.t2, -gains.k1 * x[1] - gains.k2 * s.t1);
   }
 
   const Gains& gains() const noexcept { return gains_; }
@@ -79,12 +86,18 @@ class KinematicSingularityLaw {
   using Gains = KinematicSingularityGains<Scalar>;
 
   /// @throws InvalidParameter if @p gains is invalid.
-  explicit KinematicSingularityLaw(const Gains& gains = {}) : gains_(gains) { gains_.validate(); }
+  explicit KinematicSingularityLaw(const Gains& gains = {}) : gains_(detail::validated(gains)) {}
 
   /// @param x (x1, x2, x3)
   /// @return (u1, u2)
   UNICYCLE_CONTROL_INLINE Input operator()(const State& x) const noexcept {
-    return Input(gains_.ks * x[0] + gains_.kp, gains_.ks * x[1] + gains_.kp);
+    return evaluate(gains_, x);
+  }
+
+  /// @brief The law with @p gains that the caller has validated (a controller stores its
+  /// gains once, in its parameters, and calls this).
+  UNICYCLE_CONTROL_INLINE static Input evaluate(const Gains& gains, const State& x) noexcept {
+    return Input(gains.ks * x[0] + gains.kp, gains.ks * x[1] + gains.kp);
   }
 
   const Gains& gains() const noexcept { return gains_; }
@@ -93,13 +106,9 @@ class KinematicSingularityLaw {
   Gains gains_;
 };
 
-using KinematicInvariantGainsd = KinematicInvariantGains<double>;
-using KinematicInvariantGainsf = KinematicInvariantGains<float>;
-using KinematicSingularityGainsd = KinematicSingularityGains<double>;
-using KinematicSingularityGainsf = KinematicSingularityGains<float>;
-using KinematicInvariantLawd = KinematicInvariantLaw<double>;
-using KinematicInvariantLawf = KinematicInvariantLaw<float>;
-using KinematicSingularityLawd = KinematicSingularityLaw<double>;
-using KinematicSingularityLawf = KinematicSingularityLaw<float>;
+UNICYCLE_CONTROL_SCALAR_ALIASES(KinematicInvariantGains);
+UNICYCLE_CONTROL_SCALAR_ALIASES(KinematicSingularityGains);
+UNICYCLE_CONTROL_SCALAR_ALIASES(KinematicInvariantLaw);
+UNICYCLE_CONTROL_SCALAR_ALIASES(KinematicSingularityLaw);
 
 }  // namespace unicycle_control

@@ -2,6 +2,7 @@
 /// @brief The kinematic unicycle, eq. (1a): state (x, y, θ), inputs (v, ω).
 #pragma once
 
+#include "unicycle_control/detail/aliases.hpp"
 #include "unicycle_control/detail/inline.hpp"
 #include "unicycle_control/heading_trig.hpp"
 #include "unicycle_control/state.hpp"
@@ -34,7 +35,6 @@ class KinematicModel {
   }
 };
 
-using KinematicModeld = KinematicModel<double>;
-using KinematicModelf = KinematicModel<float>;
+UNICYCLE_CONTROL_SCALAR_ALIASES(KinematicModel);
 
 }  // namespace unicycle_control

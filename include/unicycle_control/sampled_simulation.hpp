@@ -3,6 +3,8 @@
 /// (zero-order hold) while RK4 integrates the continuous model at a finer physics step.
 #pragma once
 
+#include "unicycle_control/detail/aliases.hpp"
+
 #include <cmath>
 #include <type_traits>
 #include <vector>
@@ -86,5 +88,7 @@ std::vector<SampledRecord<typename Model::State, typename Model::Input>> simulat
   return simulate_sampled(model, loop, initial, options,
                           [](const auto& /*t*/, const auto& state) { return state; });
 }
+
+UNICYCLE_CONTROL_SCALAR_ALIASES(SampledSimulationOptions);
 
 }  // namespace unicycle_control

@@ -3,6 +3,8 @@
 /// trajectory (time, state, input, active law) recorded.
 #pragma once
 
+#include "unicycle_control/detail/aliases.hpp"
+
 #include <cmath>
 #include <type_traits>
 #include <utility>
@@ -130,5 +132,7 @@ Trajectory<typename Model::State, typename Model::Input> simulate(
   trajectory.samples.push_back({Scalar(steps) * options.dt, state, last.input, last.law});
   return trajectory;
 }
+
+UNICYCLE_CONTROL_SCALAR_ALIASES(SimulationOptions);
 
 }  // namespace unicycle_control

@@ -12,6 +12,10 @@
 
 namespace unicycle_control {
 
+/// @brief Default switching threshold η̄. The paper gives none (equations.md, note 1); README's
+/// η̄ sweep is the evidence for this choice.
+inline constexpr double kDefaultEtaBar = 3.0;
+
 /// @brief η = x3 / √(x1² + x2²) (Section III-A), from the first three entries of @p x.
 ///
 /// ±∞ on the singular set D∞ = {x1 = x2 = 0, x3 ≠ 0} (also where x1² + x2² underflows to zero
@@ -52,6 +56,17 @@ UNICYCLE_CONTROL_INLINE Law select_law(const Eigen::MatrixBase<Derived>& x,
   const Scalar x3 = x[2];
   const Scalar r = sqrt(x[0] * x[0] + x[1] * x[1]);
   return (x3 != Scalar(0) && abs(x3) >= eta_bar * r) ? Law::kSingularity : Law::kInvariant;
+}
+
+/// @brief The threshold on |η| for leaving the @p previous law: η̄ + h out of the invariant law,
+/// η̄ out of the singularity law. h = 0 is the paper's memoryless rule; h > 0 keeps measurement
+/// noise near |η| = η̄ from toggling the laws.
+/// @param eta_bar η̄ > 0
+/// @param hysteresis h ≥ 0
+template <typename Scalar>
+UNICYCLE_CONTROL_INLINE Scalar switch_threshold(const Scalar& eta_bar, const Scalar& hysteresis,
+                                                Law previous) noexcept {
+  return previous == Law::kInvariant ? eta_bar + hysteresis : eta_bar;
 }
 
 }  // namespace unicycle_control

@@ -7,7 +7,8 @@
 /// note 6); wrap it before calling them when θ may have wound up.
 #pragma once
 
-#include <Eigen/Core>
+#include "unicycle_control/detail/aliases.hpp"
+#include "unicycle_control/tagged_vector.hpp"
 
 namespace unicycle_control {
 
@@ -27,54 +28,58 @@ inline constexpr int kLinear = 0;   ///< v [m/s] or F [N]
 inline constexpr int kAngular = 1;  ///< ω [rad/s] or N [N m]
 }  // namespace input_index
 
+/// @brief The tags that make each vector quantity a distinct type (see tagged_vector.hpp).
+namespace quantity {
+struct Pose;
+struct DynamicState;
+struct Velocity;
+struct Wrench;
+struct PowerForm;
+struct IntegratorState;
+struct DoubleIntegratorState;
+struct IntegratorInput;
+}  // namespace quantity
+
 /// @brief (x [m], y [m], θ [rad]): the kinematic model's state.
 template <typename Scalar>
-using Pose = Eigen::Matrix<Scalar, 3, 1>;
+using Pose = TaggedVector<quantity::Pose, Scalar, 3>;
 
 /// @brief (x [m], y [m], θ [rad], v [m/s], ω [rad/s]): the dynamic model's state.
 template <typename Scalar>
-using DynamicState = Eigen::Matrix<Scalar, 5, 1>;
+using DynamicState = TaggedVector<quantity::DynamicState, Scalar, 5>;
 
 /// @brief (v [m/s], ω [rad/s]): the kinematic model's input.
 template <typename Scalar>
-using Velocity = Eigen::Matrix<Scalar, 2, 1>;
+using Velocity = TaggedVector<quantity::Velocity, Scalar, 2>;
 
 /// @brief (F [N], N [N m]): the dynamic model's input, pushing force and steering torque.
 template <typename Scalar>
-using Wrench = Eigen::Matrix<Scalar, 2, 1>;
+using Wrench = TaggedVector<quantity::Wrench, Scalar, 2>;
 
 /// @brief (z1, z2, z3), the power-form coordinates of eq. (2).
 template <typename Scalar>
-using PowerForm = Eigen::Matrix<Scalar, 3, 1>;
+using PowerForm = TaggedVector<quantity::PowerForm, Scalar, 3>;
 
 /// @brief (x1, x2, x3), the nonholonomic-integrator coordinates of eqs. (3), (4).
 template <typename Scalar>
-using IntegratorState = Eigen::Matrix<Scalar, 3, 1>;
+using IntegratorState = TaggedVector<quantity::IntegratorState, Scalar, 3>;
 
 /// @brief ρ = (x1, x2, x3, ẋ1, ẋ2), the extended nonholonomic double integrator's state (5).
 template <typename Scalar>
-using DoubleIntegratorState = Eigen::Matrix<Scalar, 5, 1>;
+using DoubleIntegratorState = TaggedVector<quantity::DoubleIntegratorState, Scalar, 5>;
 
 /// @brief (u1, u2), the input of the nonholonomic integrator (4) or double integrator (5).
 template <typename Scalar>
-using IntegratorInput = Eigen::Matrix<Scalar, 2, 1>;
+using IntegratorInput = TaggedVector<quantity::IntegratorInput, Scalar, 2>;
 
-using Posed = Pose<double>;
-using Posef = Pose<float>;
-using DynamicStated = DynamicState<double>;
-using DynamicStatef = DynamicState<float>;
-using Velocityd = Velocity<double>;
-using Velocityf = Velocity<float>;
-using Wrenchd = Wrench<double>;
-using Wrenchf = Wrench<float>;
-using PowerFormd = PowerForm<double>;
-using PowerFormf = PowerForm<float>;
-using IntegratorStated = IntegratorState<double>;
-using IntegratorStatef = IntegratorState<float>;
-using DoubleIntegratorStated = DoubleIntegratorState<double>;
-using DoubleIntegratorStatef = DoubleIntegratorState<float>;
-using IntegratorInputd = IntegratorInput<double>;
-using IntegratorInputf = IntegratorInput<float>;
+UNICYCLE_CONTROL_SCALAR_ALIASES(Pose);
+UNICYCLE_CONTROL_SCALAR_ALIASES(DynamicState);
+UNICYCLE_CONTROL_SCALAR_ALIASES(Velocity);
+UNICYCLE_CONTROL_SCALAR_ALIASES(Wrench);
+UNICYCLE_CONTROL_SCALAR_ALIASES(PowerForm);
+UNICYCLE_CONTROL_SCALAR_ALIASES(IntegratorState);
+UNICYCLE_CONTROL_SCALAR_ALIASES(DoubleIntegratorState);
+UNICYCLE_CONTROL_SCALAR_ALIASES(IntegratorInput);
 
 /// @brief Which of the two control laws of a switched controller acts (Fig. 6's labels).
 enum class Law : int {

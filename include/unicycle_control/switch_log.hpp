@@ -2,6 +2,8 @@
 /// @brief A fixed-capacity record of law switches for a control loop: allocation-free.
 #pragma once
 
+#include "unicycle_control/detail/aliases.hpp"
+
 #include <array>
 
 namespace unicycle_control {
@@ -37,8 +39,10 @@ class SwitchLog {
   static constexpr int capacity() noexcept { return Capacity; }
 
  private:
-  std::array<Scalar, Capacity> times_{};
+  std::array<Scalar, static_cast<std::size_t>(Capacity)> times_{};
   long count_ = 0;
 };
+
+UNICYCLE_CONTROL_SCALAR_ALIASES(SwitchLog);
 
 }  // namespace unicycle_control

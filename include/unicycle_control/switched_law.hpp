@@ -11,10 +11,6 @@
 
 namespace unicycle_control {
 
-/// @brief Default switching threshold η̄. The paper gives none (equations.md, note 1); README's
-/// η̄ sweep is the evidence for this choice.
-inline constexpr double kDefaultEtaBar = 3.0;
-
 /// @brief Combines an invariant-manifold law and a singularity law with the paper's memoryless
 /// switch on η (Props. 3.2, 3.3, 3.5). Works on the integrator (4) or double integrator (5).
 template <typename InvariantLaw, typename SingularityLaw>
@@ -44,7 +40,7 @@ class SwitchedLaw {
   /// @brief The threshold on |η| for leaving @p previous: η̄ + h out of the invariant law,
   /// η̄ out of the singularity law (h = 0 is the paper's memoryless rule).
   Scalar threshold(Law previous, const Scalar& hysteresis) const noexcept {
-    return previous == Law::kInvariant ? eta_bar_ + hysteresis : eta_bar_;
+    return switch_threshold(eta_bar_, hysteresis, previous);
   }
 
   /// @brief The output of the given @p law at @p x.

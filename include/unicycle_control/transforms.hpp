@@ -11,7 +11,7 @@
 #include "unicycle_control/detail/inline.hpp"
 
 #include "unicycle_control/detail/power_form_maps.hpp"
-#include "unicycle_control/dynamic_model.hpp"
+#include "unicycle_control/dynamic_model_params.hpp"
 #include "unicycle_control/heading_trig.hpp"
 #include "unicycle_control/state.hpp"
 

@@ -4,13 +4,15 @@
 #pragma once
 
 #include <optional>
-#include "unicycle_control/detail/inline.hpp"
-#include "unicycle_control/heading_trig.hpp"
 
-#include "unicycle_control/control_output.hpp"
+#include "unicycle_control/detail/aliases.hpp"
+#include "unicycle_control/detail/inline.hpp"
+#include "unicycle_control/detail/power_form_maps.hpp"
 #include "unicycle_control/detail/validation.hpp"
 #include "unicycle_control/input_limits.hpp"
 #include "unicycle_control/kinematic_controller.hpp"
+#include "unicycle_control/state.hpp"
+#include "unicycle_control/switched_controller.hpp"
 #include "unicycle_control/table1.hpp"
 
 namespace unicycle_control {
@@ -35,77 +37,54 @@ struct VelocityTrackingParams {
   }
 };
 
-/// @brief The switched kinematic controller driving the dynamic model through velocity tracking.
-template <typename Scalar>
-class TrackedKinematicController {
- public:
+/// @brief The dynamic unicycle seen by the tracked kinematic controller: the kinematic
+/// controller's x, laws and (v, ω) on the pose, then (F, N) from tracking that (v, ω).
+template <typename Scalar_>
+struct TrackedKinematicControllerSpec {
+  using Scalar = Scalar_;
   using State = DynamicState<Scalar>;
   using Input = Wrench<Scalar>;
   using Params = VelocityTrackingParams<Scalar>;
   using Limits = WrenchLimits<Scalar>;
+  using Coordinates = IntegratorState<Scalar>;
+  using InvariantLaw = KinematicInvariantLaw<Scalar>;
+  using SingularityLaw = KinematicSingularityLaw<Scalar>;
 
-  /// @throws InvalidParameter if @p params is invalid.
-  explicit TrackedKinematicController(const Params& params = {})
-      : params_((params.validate(), params)), kinematic_(params.controller) {}
-
-  /// @brief The active law and the tracking (F, N) at @p state.
-  UNICYCLE_CONTROL_INLINE ControlOutput<Input> compute(const State& state) const noexcept {
-    const ControlOutput<Velocity<Scalar>> reference = kinematic_.compute(state.template head<3>());
-    return {track(state, reference.input), reference.law};
+  /// @brief Where the gains, η̄ and hysteresis are: the tracked controller's parameters.
+  static const KinematicControllerParams<Scalar>& switched(const Params& params) noexcept {
+    return params.controller;
+  }
+  /// @brief As switched(const Params&), to set them.
+  static KinematicControllerParams<Scalar>& switched(Params& params) noexcept {
+    return params.controller;
   }
 
-  /// @brief As compute(state), with sin θ and cos θ supplied by the caller (an integrator that
-  /// shares them with the model).
-  /// @param heading θ = state's θ with its sine and cosine
-  UNICYCLE_CONTROL_INLINE ControlOutput<Input> compute(
-      const State& state, const HeadingTrig<Scalar>& heading) const noexcept {
-    const ControlOutput<Velocity<Scalar>> reference =
-        kinematic_.compute(state.template head<3>(), heading);
-    return {track(state, reference.input), reference.law};
+  UNICYCLE_CONTROL_INLINE static Coordinates coordinates(const PowerForm<Scalar>& z,
+                                                         const State& /*state*/) noexcept {
+    return detail::integrator_from_power_form(z);
   }
 
-  /// @brief As compute(state), with hysteresis on the kinematic controller's η switch.
-  UNICYCLE_CONTROL_INLINE ControlOutput<Input> compute(const State& state, Law previous,
-                                                       const Scalar& hysteresis) const noexcept {
-    const ControlOutput<Velocity<Scalar>> reference =
-        kinematic_.compute(state.template head<3>(), previous, hysteresis);
-    return {track(state, reference.input), reference.law};
-  }
-
-  /// @brief The tracking (F, N) of the given @p law's (v, ω) at @p state.
-  UNICYCLE_CONTROL_INLINE Input command(const State& state, Law law) const noexcept {
-    return track(state, kinematic_.command(state.template head<3>(), law));
-  }
-
-  /// @brief As command(state, law), with sin θ and cos θ supplied by the caller.
-  /// @param heading θ = state's θ with its sine and cosine
-  UNICYCLE_CONTROL_INLINE Input command(const State& state, Law law,
-                                        const HeadingTrig<Scalar>& heading) const noexcept {
-    return track(state, kinematic_.command(state.template head<3>(), law, heading));
-  }
-
-  /// @brief The switched command compute(state).input.
-  Input operator()(const State& state) const noexcept { return compute(state).input; }
-
-  const Params& params() const noexcept { return params_; }
-  const KinematicController<Scalar>& kinematic() const noexcept { return kinematic_; }
-
- private:
-  UNICYCLE_CONTROL_INLINE Input track(const State& state,
-                                      const Velocity<Scalar>& reference) const noexcept {
+  UNICYCLE_CONTROL_INLINE static Input input(const PowerForm<Scalar>& z, const State& state,
+                                             const IntegratorInput<Scalar>& u,
+                                             const Params& params) noexcept {
+    const Velocity<Scalar> reference = detail::velocity_from_integrator_input(z, u);
     const Input wrench(
-        params_.force_gain * (reference[input_index::kLinear] - state[state_index::kV]),
-        params_.torque_gain * (reference[input_index::kAngular] - state[state_index::kOmega]));
-    return params_.limits ? limit(wrench, *params_.limits) : wrench;
+        params.force_gain * (reference[input_index::kLinear] - state[state_index::kV]),
+        params.torque_gain * (reference[input_index::kAngular] - state[state_index::kOmega]));
+    return params.limits ? limit(wrench, *params.limits) : wrench;
   }
-
-  Params params_;
-  KinematicController<Scalar> kinematic_;
 };
 
-using VelocityTrackingParamsd = VelocityTrackingParams<double>;
-using VelocityTrackingParamsf = VelocityTrackingParams<float>;
-using TrackedKinematicControllerd = TrackedKinematicController<double>;
-using TrackedKinematicControllerf = TrackedKinematicController<float>;
+/// @brief The switched kinematic controller driving the dynamic model through velocity tracking.
+template <typename Scalar>
+class TrackedKinematicController
+    : public SwitchedController<TrackedKinematicControllerSpec<Scalar>> {
+ public:
+  using SwitchedController<TrackedKinematicControllerSpec<Scalar>>::SwitchedController;
+};
+
+UNICYCLE_CONTROL_SCALAR_ALIASES(VelocityTrackingParams);
+UNICYCLE_CONTROL_SCALAR_ALIASES(TrackedKinematicControllerSpec);
+UNICYCLE_CONTROL_SCALAR_ALIASES(TrackedKinematicController);
 
 }  // namespace unicycle_control

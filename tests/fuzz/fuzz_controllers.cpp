@@ -95,7 +95,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   require_finite(uc::limit(command, uc::WrenchLimitsd{1 + std::abs(in.next(100)), 2, mode}));
   const uc::DifferentialDrived drive;
   require_finite(drive.achievable_wrench(command));
-  require_finite(drive.achievable_velocity(command));
+  require_finite(drive.achievable_velocity(uc::Velocityd(command.raw())));
 
   // The control loop over a few fuzzed measurements, towards a fuzzed goal.
   uc::ControlLoop<uc::DynamicControllerd> loop(dyn);

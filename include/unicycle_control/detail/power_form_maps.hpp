@@ -4,7 +4,7 @@
 #pragma once
 
 #include "unicycle_control/detail/inline.hpp"
-#include "unicycle_control/dynamic_model.hpp"
+#include "unicycle_control/dynamic_model_params.hpp"
 #include "unicycle_control/state.hpp"
 
 namespace unicycle_control::detail {

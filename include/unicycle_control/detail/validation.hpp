@@ -34,4 +34,13 @@ void require_non_negative(const char* field, const Scalar& value) {
   }
 }
 
+/// @brief @p params after `params.validate()`: how every constructor checks its parameters,
+/// in its member initialiser, before anything is built from them.
+/// @throws InvalidParameter from validate().
+template <typename Params>
+const Params& validated(const Params& params) {
+  params.validate();
+  return params;
+}
+
 }  // namespace unicycle_control::detail

@@ -1,0 +1,131 @@
+/// @file
+/// @brief The switched controller on the robot, written once: robot state → power form (2) →
+/// coordinates of (4) or (5) → the η switch → law (6)/(7) or (8)/(9) → inverse input map → robot
+/// input. What differs between robots is a Spec (KinematicControllerSpec, DynamicControllerSpec,
+/// TrackedKinematicControllerSpec); a new controller is a new Spec, not a new copy of this.
+#pragma once
+
+#include "unicycle_control/control_output.hpp"
+#include "unicycle_control/detail/inline.hpp"
+#include "unicycle_control/detail/validation.hpp"
+#include "unicycle_control/heading_trig.hpp"
+#include "unicycle_control/singularity_measure.hpp"
+#include "unicycle_control/state.hpp"
+#include "unicycle_control/transforms.hpp"
+
+namespace unicycle_control {
+
+/// @brief The parts of a switched controller's parameters that the switch reads: gains of both
+/// laws, η̄ and the hysteresis. Each controller's Params has these fields (the tracked one in
+/// its `controller` member).
+template <typename InvariantGains, typename SingularityGains, typename Scalar>
+struct SwitchedGains {
+  InvariantGains invariant;                 ///< the invariant-manifold law's gains
+  SingularityGains singularity;             ///< the singularity law's gains
+  Scalar eta_bar = Scalar(kDefaultEtaBar);  ///< switching threshold η̄ [-], > 0
+  /// Hysteresis h on the η switch [-], ≥ 0: once the invariant law acts, it is left only at
+  /// |η| ≥ η̄ + h (used where the previous law is known: compute(state, previous) and
+  /// ControlLoop). 0 (default) is the paper's memoryless switch.
+  Scalar eta_hysteresis = Scalar(0);
+};
+
+/// @brief A switched controller of the paper's construction, for the robot described by @p Spec.
+///
+/// @p Spec provides the types `Scalar`, `State`, `Input`, `Params`, `Limits`, `Coordinates`
+/// (IntegratorState or DoubleIntegratorState), `InvariantLaw`, `SingularityLaw`, and
+/// - `static const auto& switched(const Params&)`: where the gains, η̄ and hysteresis are;
+/// - `static Coordinates coordinates(const PowerForm&, const State&)`: eq. (3) (and ẋ1, ẋ2);
+/// - `static Input input(const PowerForm&, const State&, const IntegratorInput&, const Params&)`:
+///   the inverse input transform of (4) or (5), and whatever follows it (velocity tracking).
+/// Params are validated once, in the constructor, and stored once.
+template <typename Spec_>
+class SwitchedController {
+ public:
+  using Spec = Spec_;  ///< what this controller is for (see above)
+  using Scalar = typename Spec::Scalar;
+  using State = typename Spec::State;
+  using Input = typename Spec::Input;
+  using Params = typename Spec::Params;
+  using Limits = typename Spec::Limits;
+  using Coordinates = typename Spec::Coordinates;
+
+  /// @throws InvalidParameter naming the first invalid field of @p params.
+  explicit SwitchedController(const Params& params = {}) : params_(detail::validated(params)) {}
+
+  /// @brief The law the paper's memoryless η rule selects at @p state, and its command.
+  UNICYCLE_CONTROL_INLINE ControlOutput<Input> compute(const State& state) const noexcept {
+    return compute(state, heading_of(state));
+  }
+
+  /// @brief As compute(state), with sin θ and cos θ supplied by the caller (an integrator that
+  /// shares them with the model).
+  /// @param heading θ = state's θ with its sine and cosine
+  UNICYCLE_CONTROL_INLINE ControlOutput<Input> compute(
+      const State& state, const HeadingTrig<Scalar>& heading) const noexcept {
+    return compute_at(state, heading, switched().eta_bar);
+  }
+
+  /// @brief As compute(state), with the hysteresis of the parameters: leaving the invariant law
+  /// takes |η| ≥ η̄ + eta_hysteresis.
+  /// @param previous the law active before this call
+  UNICYCLE_CONTROL_INLINE ControlOutput<Input> compute(const State& state,
+                                                       Law previous) const noexcept {
+    const auto& s = switched();
+    return compute_at(state, heading_of(state),
+                      switch_threshold(s.eta_bar, s.eta_hysteresis, previous));
+  }
+
+  /// @brief The command of the given @p law at @p state (for holding a law over a step).
+  UNICYCLE_CONTROL_INLINE Input command(const State& state, Law law) const noexcept {
+    return command(state, law, heading_of(state));
+  }
+
+  /// @brief As command(state, law), with sin θ and cos θ supplied by the caller.
+  /// @param heading θ = state's θ with its sine and cosine
+  UNICYCLE_CONTROL_INLINE Input command(const State& state, Law law,
+                                        const HeadingTrig<Scalar>& heading) const noexcept {
+    const PowerForm<Scalar> z = to_power_form(state, heading);
+    return Spec::input(z, state, evaluate(law, Spec::coordinates(z, state)), params_);
+  }
+
+  /// @brief The law the memoryless η rule selects at @p state.
+  Law select_law(const State& state) const noexcept {
+    return unicycle_control::select_law(Spec::coordinates(to_power_form(state), state),
+                                        switched().eta_bar);
+  }
+
+  /// @brief The switched command compute(state).input.
+  Input operator()(const State& state) const noexcept { return compute(state).input; }
+
+  /// @brief The parameters, as validated by the constructor.
+  const Params& params() const noexcept { return params_; }
+
+ private:
+  using InvariantLaw = typename Spec::InvariantLaw;
+  using SingularityLaw = typename Spec::SingularityLaw;
+
+  UNICYCLE_CONTROL_INLINE static HeadingTrig<Scalar> heading_of(const State& state) {
+    return HeadingTrig<Scalar>::of(state[state_index::kTheta]);
+  }
+
+  UNICYCLE_CONTROL_INLINE const auto& switched() const noexcept { return Spec::switched(params_); }
+
+  UNICYCLE_CONTROL_INLINE typename InvariantLaw::Input evaluate(
+      Law law, const Coordinates& x) const noexcept {
+    return law == Law::kInvariant ? InvariantLaw::evaluate(switched().invariant, x)
+                                  : SingularityLaw::evaluate(switched().singularity, x);
+  }
+
+  UNICYCLE_CONTROL_INLINE ControlOutput<Input> compute_at(const State& state,
+                                                          const HeadingTrig<Scalar>& heading,
+                                                          const Scalar& threshold) const noexcept {
+    const PowerForm<Scalar> z = to_power_form(state, heading);
+    const Coordinates x = Spec::coordinates(z, state);
+    const Law law = unicycle_control::select_law(x, threshold);
+    return {Spec::input(z, state, evaluate(law, x), params_), law};
+  }
+
+  Params params_;
+};
+
+}  // namespace unicycle_control
