@@ -16,6 +16,7 @@ add_executable(unicycle_control_tests
   test_real_robot.cpp
   test_instantiation.cpp
   test_switching.cpp
+  test_tagged_vector.cpp
   test_controllers.cpp
   test_control_loop.cpp)
 target_link_libraries(unicycle_control_tests PRIVATE
@@ -82,6 +83,27 @@ target_link_libraries(unicycle_control_header_check PRIVATE
   unicycle_control::unicycle_control unicycle_control_dev_options)
 add_test(NAME headers_compile_alone
   COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target unicycle_control_header_check)
+
+# Compile-time checks (tests/compile/check.py) with this build's compiler: the headers with
+# `-I include` alone; every header, class template and function template clean under a strict
+# consumer's warnings; distinct quantities that must not convert; every template's d/f aliases.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_FOUND)
+  foreach(check IN ITEMS include-only strict type-errors aliases)
+    add_test(NAME compile_${check}
+      COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/compile/check.py ${check}
+        ${CMAKE_CXX_COMPILER} "$<TARGET_PROPERTY:Eigen3::Eigen,INTERFACE_INCLUDE_DIRECTORIES>"
+        ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/compile-${check})
+  endforeach()
+  set_tests_properties(compile_include-only PROPERTIES
+    PASS_REGULAR_EXPRESSION "from -I include: ok")
+  set_tests_properties(compile_strict PROPERTIES
+    PASS_REGULAR_EXPRESSION "files clean under the strict flags" FAIL_REGULAR_EXPRESSION "not clean")
+  set_tests_properties(compile_type-errors PROPERTIES
+    PASS_REGULAR_EXPRESSION "11 of 11 type-error cases hold")
+  set_tests_properties(compile_aliases PROPERTIES
+    PASS_REGULAR_EXPRESSION "each with its d and f aliases")
+endif()
 
 # Install into a staging prefix, then build and run a consumer that uses find_package.
 set(staging ${CMAKE_CURRENT_BINARY_DIR}/staging)

@@ -39,6 +39,15 @@ template <typename T>
 inline constexpr bool kIsUntypedEigen =
     decltype(derives_from_eigen_base(std::declval<const T*>()))::value && !IsTaggedVector<T>::value;
 
+template <typename T, typename Scalar, int Rows, bool = kIsUntypedEigen<T>>
+struct IsCompatibleEigen : std::false_type {};
+// Same scalar (Eigen never converts scalars implicitly) and a size that can be Rows x 1.
+template <typename T, typename Scalar, int Rows>
+struct IsCompatibleEigen<T, Scalar, Rows, true>
+    : std::bool_constant<std::is_same_v<typename T::Scalar, Scalar> &&
+                         (T::RowsAtCompileTime == Rows || T::RowsAtCompileTime == Eigen::Dynamic) &&
+                         (T::ColsAtCompileTime == 1 || T::ColsAtCompileTime == Eigen::Dynamic)> {};
+
 }  // namespace detail
 
 /// @brief True for TaggedVector types.
@@ -64,13 +73,16 @@ class TaggedVector : public Eigen::Matrix<Scalar, Rows, 1> {
   TaggedVector(const Coefficients&... coefficients)  // NOLINT(google-explicit-constructor)
       : Base(Scalar(coefficients)...) {}
 
-  /// @brief From an untyped Eigen expression of the same size (never from another quantity).
-  template <typename Other, std::enable_if_t<detail::kIsUntypedEigen<Other>, int> = 0>
+  /// @brief From an untyped Eigen expression of the same scalar and size (never from another
+  /// quantity).
+  template <typename Other,
+            std::enable_if_t<detail::IsCompatibleEigen<Other, Scalar, Rows>::value, int> = 0>
   TaggedVector(const Other& other)  // NOLINT(google-explicit-constructor)
       : Base(other) {}
 
   /// @brief Assigns an untyped Eigen expression of the same size.
-  template <typename Other, std::enable_if_t<detail::kIsUntypedEigen<Other>, int> = 0>
+  template <typename Other,
+            std::enable_if_t<detail::IsCompatibleEigen<Other, Scalar, Rows>::value, int> = 0>
   TaggedVector& operator=(const Other& other) {
     Base::operator=(other);
     return *this;
