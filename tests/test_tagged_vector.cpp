@@ -1,6 +1,7 @@
 // tagged_vector.hpp: distinct quantities are distinct types at no cost. What must not compile
 // is checked by tests/compile/type_errors.cpp; here the conversions that must work, the ones
 // that must not (as type traits), and that the layout is Eigen's.
+#include <array>
 #include <catch2/catch.hpp>
 #include <type_traits>
 
@@ -55,4 +56,15 @@ TEST_CASE("untyped Eigen values and expressions convert to a quantity", "[types]
   // Coefficient constructors take any arithmetic type, converted to Scalar.
   const Posef f(1, 2.5, 3.0F);
   CHECK(f[1] == 2.5F);
+}
+
+TEST_CASE("a quantity maps onto a plain array with Eigen::Map", "[types]") {
+  // The way a user reads a message's double[5] as a state and writes a command back.
+  const std::array<double, 5> message{1.0, 2.0, 3.0, 4.0, 5.0};
+  const DynamicStated state = Eigen::Map<const DynamicStated>(message.data());
+  CHECK(state == DynamicStated(1.0, 2.0, 3.0, 4.0, 5.0));
+  std::array<double, 2> out{};
+  Eigen::Map<Wrenchd>(out.data()) = Wrenchd(7.0, -8.0);
+  CHECK(out[0] == 7.0);
+  CHECK(out[1] == -8.0);
 }

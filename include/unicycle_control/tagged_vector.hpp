@@ -93,3 +93,20 @@ class TaggedVector : public Eigen::Matrix<Scalar, Rows, 1> {
 };
 
 }  // namespace unicycle_control
+
+/// @cond
+namespace Eigen::internal {
+// Eigen's traits of the underlying vector, so that Eigen::Map<Pose> and friends work (Map,
+// like Eigen's other wrappers, looks its argument's traits up by the argument's own type).
+template <typename Tag, typename Scalar, int Rows>
+struct traits<unicycle_control::TaggedVector<Tag, Scalar, Rows>>
+    : traits<Eigen::Matrix<Scalar, Rows, 1>> {};
+
+template <typename Tag, typename Scalar, int Rows>
+struct evaluator<unicycle_control::TaggedVector<Tag, Scalar, Rows>>
+    : evaluator<Eigen::Matrix<Scalar, Rows, 1>> {
+  explicit evaluator(const unicycle_control::TaggedVector<Tag, Scalar, Rows>& vector)
+      : evaluator<Eigen::Matrix<Scalar, Rows, 1>>(vector) {}
+};
+}  // namespace Eigen::internal
+/// @endcond
