@@ -132,55 +132,60 @@ int run(const Options& o, const typename Controller::Params& params) {
 
   std::mt19937_64 gen(o.seed);
   std::normal_distribution<double> unit(0.0, 1.0);
-  uc::DynamicStated state;
-  state << o.start, 0.0, 0.0;
-  const double period = 1.0 / o.rate;
-  const auto substeps = std::max(1L, std::lround(period / kPhysicsDt));
-  const double h = period / static_cast<double>(substeps);
-  const long updates = std::lround(o.duration / period);
+  uc::DynamicStated start;
+  start << o.start, 0.0, 0.0;
+  uc::SampledSimulationOptionsd options;
+  options.control_period = 1.0 / o.rate;
+  options.physics_dt = std::min(kPhysicsDt, options.control_period);
+  options.duration = o.duration;
+  const long updates = std::lround(o.duration / options.control_period);
   double peak_torque = 0, next_progress = 0;
   long saturated = 0;
   std::optional<double> reached_at;
+  uc::WheelTorquesd torques = uc::WheelTorquesd::Zero();  // of the latest update
 
   std::printf("goal (%g, %g, %g), %s controller at %g Hz, wheel torque <= %g N m\n", (*o.goal)[0],
               (*o.goal)[1], (*o.goal)[2], o.dynamic ? "dynamic" : "kinematic", o.rate,
               o.max_wheel_torque);
-  for (long k = 0; k < updates; ++k) {
-    const double t = static_cast<double>(k) * period;
+  // The sensors: Gaussian noise on the measured pose.
+  const auto measure = [&](double /*t*/, const uc::DynamicStated& state) {
     uc::DynamicStated measured = state;
     measured[0] += o.noise_position * unit(gen);
     measured[1] += o.noise_position * unit(gen);
     measured[2] += o.noise_heading * unit(gen);
-    const auto out = loop.update(t, measured);
-    const uc::WheelTorquesd wanted = drive.wheel_torques(out.command);
-    const uc::WheelTorquesd torques = drive.limit_torques(wanted);
+    return measured;
+  };
+  // The motors: the command as wheel torques, limited per wheel.
+  const auto actuate = [&](double /*t*/, const uc::DynamicStated& /*state*/,
+                           const uc::Wrenchd& command) {
+    const uc::WheelTorquesd wanted = drive.wheel_torques(command);
+    torques = drive.limit_torques(wanted);
     saturated += (torques - wanted).norm() > 1e-12 ? 1 : 0;
     peak_torque = std::max(peak_torque, torques.cwiseAbs().maxCoeff());
-    const uc::Wrenchd applied = drive.wrench(torques);
-    if (!reached_at && out.status == uc::LoopStatus::kGoalReached) reached_at = t;
-
-    const uc::Posed error = uc::to_goal_frame(uc::Posed(state.head<3>()), *o.goal);
-    if (t >= next_progress) {
+    return drive.wrench(torques);
+  };
+  const auto observe = [&](const auto& record) {
+    const uc::DynamicStated& state = record.state;
+    if (!reached_at && record.status == uc::LoopStatus::kGoalReached) reached_at = record.t;
+    const uc::Posed error = uc::to_goal_frame(uc::Posed(state.template head<3>()), *o.goal);
+    if (record.t >= next_progress) {
       std::printf(
           "t = %6.2f s  distance %.3f m  heading error %+.3f rad  law %-11s  "
           "wheel torques (%+.2f, %+.2f) N m\n",
-          t, error.head<2>().norm(), error[2], law_name(out.law), torques[0], torques[1]);
+          record.t, error.template head<2>().norm(), error[2], law_name(record.law), torques[0],
+          torques[1]);
       std::fflush(stdout);
       next_progress += o.progress;
     }
     if (csv) {
-      csv << t << ',' << state[0] << ',' << state[1] << ',' << state[2] << ',' << state[3] << ','
-          << state[4] << ',' << applied[0] << ',' << applied[1] << ',' << torques[0] << ','
-          << torques[1] << ',' << static_cast<int>(out.law) << ',' << static_cast<int>(out.status)
-          << '\n';
+      csv << record.t << ',' << state[0] << ',' << state[1] << ',' << state[2] << ',' << state[3]
+          << ',' << state[4] << ',' << record.applied[0] << ',' << record.applied[1] << ','
+          << torques[0] << ',' << torques[1] << ',' << static_cast<int>(record.law) << ','
+          << static_cast<int>(record.status) << '\n';
     }
-    const auto rhs = [&](double, const uc::DynamicStated& s) {
-      return model.derivative(s, applied);
-    };
-    for (long j = 0; j < substeps; ++j) {
-      state = uc::rk4_step(rhs, t + static_cast<double>(j) * h, state, h);
-    }
-  }
+  };
+  const uc::DynamicStated state =
+      uc::run_sampled(model, loop, start, options, measure, actuate, observe);
   const uc::Posed error = uc::to_goal_frame(uc::Posed(state.head<3>()), *o.goal);
   std::printf("\nsummary\n");
   if (reached_at) {

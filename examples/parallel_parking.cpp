@@ -148,11 +148,9 @@ Run run_controller(const typename Controller::Params& params, const Options& opt
     return uc::simulate(model, Controller(params), start, {options.dt, options.duration});
   }
   uc::ControlLoop<Controller> loop(params);
-  const auto records = uc::simulate_sampled(model, loop, start,
-                                            {options.control_period, options.dt, options.duration});
-  Run run;
-  run.samples.reserve(records.size());
-  for (const auto& r : records) run.samples.push_back({r.t, r.state, r.command, r.law});
+  Run run;  // one record type for both: the sampled run's records are the trajectory
+  run.samples = uc::simulate_sampled(model, loop, start,
+                                     {options.control_period, options.dt, options.duration});
   return run;
 }
 
@@ -190,8 +188,8 @@ Summary summarise(const Run& run, double settle_band) {
   const double band = settle_band * initial;
   double last_outside = -1;
   for (const auto& sample : run.samples) {
-    s.peak_force = std::max(s.peak_force, std::abs(sample.input[uc::input_index::kLinear]));
-    s.peak_torque = std::max(s.peak_torque, std::abs(sample.input[uc::input_index::kAngular]));
+    s.peak_force = std::max(s.peak_force, std::abs(sample.command[uc::input_index::kLinear]));
+    s.peak_torque = std::max(s.peak_torque, std::abs(sample.command[uc::input_index::kAngular]));
     if (sample.state.head<2>().norm() > band) last_outside = sample.t;
   }
   const auto& last = run.samples.back();
@@ -228,7 +226,7 @@ void write_csv(const std::string& path, const std::vector<std::pair<Kind, Run>>&
     for (const auto& s : run.samples) {
       const uc::DoubleIntegratorStated rho = uc::to_double_integrator(s.state);
       out << name(kind) << ',' << s.t << ',' << s.state[0] << ',' << s.state[1] << ',' << s.state[2]
-          << ',' << s.state[3] << ',' << s.state[4] << ',' << s.input[0] << ',' << s.input[1] << ','
+          << ',' << s.state[3] << ',' << s.state[4] << ',' << s.command[0] << ',' << s.command[1] << ','
           << static_cast<int>(s.law) << ',' << rho[0] << ',' << rho[1] << ',' << rho[2] << ','
           << uc::singularity_measure(rho) << '\n';
     }

@@ -25,9 +25,7 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kPhysicsDt = 1e-3;
-constexpr double kPositionTolerance = 0.01;      // m
-constexpr double kHeadingTolerance = kPi / 180;  // 1 degree
-constexpr double kNearGoal = 0.05;               // m: switches closer than this are chatter
+constexpr double kNearGoal = 0.05;  // m: switches closer than this are chatter
 
 enum class Scenario { kNominal, kModelError, kNoise, kSampling50ms, kDelay, kSaturation };
 const Scenario kAllScenarios[] = {Scenario::kNominal, Scenario::kModelError,
@@ -176,45 +174,50 @@ Result run_one(const Options& o, Scenario scenario, const typename Controller::P
   typename Controller::Params with_hysteresis = params;
   Controller::Spec::switched(with_hysteresis).eta_hysteresis = o.eta_hysteresis;
   uc::ControlLoop<Controller> loop(with_hysteresis);
-  const double period = scenario == Scenario::kSampling50ms ? 0.05 : 0.01;
-  const long substeps = std::lround(period / kPhysicsDt);
-  const long updates = std::lround(o.duration / period);
+  uc::SampledSimulationOptionsd options;
+  options.control_period = scenario == Scenario::kSampling50ms ? 0.05 : 0.01;
+  options.physics_dt = kPhysicsDt;
+  options.duration = o.duration;
   const uc::WrenchLimitsd saturation{20.0, 20.0, uc::LimitMode::kClamp};
+  const uc::GoalTolerance<double> goal;  // 1 cm and 1 degree (speeds are not asked here)
 
-  uc::DynamicStated state;
-  state << result.start, 0.0, 0.0;
-  uc::Wrenchd pending = uc::Wrenchd::Zero();  // the delayed command
-  uc::Law last_law = uc::Law::kSingularity;
-  bool inside = false;
-  for (long k = 0; k < updates; ++k) {
-    const double t = static_cast<double>(k) * period;
-    const double distance = state.head<2>().norm();
-    const bool within =
-        distance <= kPositionTolerance && std::abs(uc::wrap_angle(state[2])) <= kHeadingTolerance;
-    if (within && !inside) result.reach_time = t;
-    inside = within;
+  const auto measure = [&](double /*t*/, const uc::DynamicStated& state) {
     uc::DynamicStated measured = state;
     if (scenario == Scenario::kNoise) {
       measured[0] += 0.01 * gauss(gen);
       measured[1] += 0.01 * gauss(gen);
-      measured[2] += kHeadingTolerance * gauss(gen);
+      measured[2] += goal.heading * gauss(gen);
     }
-    const auto out = loop.update(t, measured);
-    if (k > 0 && out.law != last_law && distance < kNearGoal) ++result.near_goal_switches;
-    last_law = out.law;
-    uc::Wrenchd applied = out.command;
+    return measured;
+  };
+  uc::Wrenchd pending = uc::Wrenchd::Zero();  // the delayed command
+  const auto actuate = [&](double /*t*/, const uc::DynamicStated& /*state*/,
+                           const uc::Wrenchd& command) {
+    uc::Wrenchd applied = command;
     if (scenario == Scenario::kDelay) std::swap(applied, pending);
     if (scenario == Scenario::kSaturation) applied = uc::limit(applied, saturation);
-    const auto rhs = [&](double, const uc::DynamicStated& s) {
-      return model.derivative(s, applied);
-    };
-    for (long j = 0; j < substeps; ++j)
-      state = uc::rk4_step(rhs, t + static_cast<double>(j) * kPhysicsDt, state, kPhysicsDt);
-  }
-  result.final_distance = state.head<2>().norm();
-  result.final_heading = std::abs(uc::wrap_angle(state[2]));
-  result.reached = inside && result.final_distance <= kPositionTolerance &&
-                   result.final_heading <= kHeadingTolerance;
+    return applied;
+  };
+  bool first = true;
+  uc::Law last_law = uc::Law::kSingularity;
+  bool inside = false;
+  const auto observe = [&](const auto& record) {
+    const bool within = goal.contains(uc::Posed(record.state.template head<3>()));
+    if (within && !inside) result.reach_time = record.t;
+    inside = within;
+    if (!first && record.law != last_law && record.state.template head<2>().norm() < kNearGoal) {
+      ++result.near_goal_switches;
+    }
+    first = false;
+    last_law = record.law;
+  };
+  uc::DynamicStated start;
+  start << result.start, 0.0, 0.0;
+  const uc::DynamicStated end =
+      uc::run_sampled(model, loop, start, options, measure, actuate, observe);
+  result.final_distance = end.head<2>().norm();
+  result.final_heading = std::abs(uc::wrap_angle(end[2]));
+  result.reached = inside && goal.contains(uc::Posed(end.head<3>()));
   if (!result.reached) result.reach_time = -1;
   result.switches = loop.switch_count();
   return result;

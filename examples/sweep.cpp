@@ -172,13 +172,14 @@ Outcome simulate_one(const RunOptions& o, const Controller& controller, long k) 
   s << out.start, 0.0, 0.0;
   const long steps = std::lround(o.duration / dt);
   uc::Law law = controller.compute(s).law;
+  const uc::GoalTolerance<double> goal;  // 1 cm and 1 degree
   bool inside = false;
   for (long i = 0; i < steps; ++i) {
     const auto step = uc::closed_loop_step(model, controller, s, static_cast<double>(i) * dt, dt);
     if (i > 0 && step.output.law != law) ++out.switches;
     law = step.output.law;
     s = step.next;
-    const bool within = s.head<2>().norm() <= 0.01 && std::abs(uc::wrap_angle(s[2])) <= kPi / 180;
+    const bool within = goal.contains(uc::Posed(s.head<3>()));
     if (within && !inside) out.settling_time = static_cast<double>(i + 1) * dt;
     inside = within;
   }

@@ -13,7 +13,11 @@ add_executable(unicycle_control_tests
   test_closed_loop.cpp
   test_heading_trig.cpp
   test_validation.cpp
-  test_real_robot.cpp
+  test_goal_frame.cpp
+  test_differential_drive.cpp
+  test_input_limits.cpp
+  test_sampled_simulation.cpp
+  test_simulation.cpp
   test_instantiation.cpp
   test_switching.cpp
   test_tagged_vector.cpp

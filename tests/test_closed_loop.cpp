@@ -220,8 +220,8 @@ TEST_CASE("kinematic robot simulation obeys the nonholonomic integrator 4", "[cl
         std::max(max_err, (to_integrator(robot.samples[i].state) - direct.samples[i].state).norm());
     // The recorded (v, omega) maps to the (u1, u2) that drove (4).
     const IntegratorInput<double> u =
-        velocity_to_integrator_input(robot.samples[i].state, robot.samples[i].input);
-    CHECK((u - direct.samples[i].input).norm() < 1e-6 * (1 + u.norm()));
+        velocity_to_integrator_input(robot.samples[i].state, robot.samples[i].command);
+    CHECK((u - direct.samples[i].command).norm() < 1e-6 * (1 + u.norm()));
   }
   INFO("max |x_robot - x_direct| " << max_err);
   CHECK(max_err < 1e-8);
@@ -240,8 +240,8 @@ TEST_CASE("dynamic robot simulation obeys the double integrator 5", "[closed_loo
     const auto& s = robot.samples[i];
     max_err = std::max(max_err, (to_double_integrator(s.state) - direct.samples[i].state).norm());
     const IntegratorInput<double> u =
-        wrench_to_integrator_input(s.state, s.input, controller.params().model);
-    CHECK((u - direct.samples[i].input).norm() < 1e-6 * (1 + u.norm()));
+        wrench_to_integrator_input(s.state, s.command, controller.params().model);
+    CHECK((u - direct.samples[i].command).norm() < 1e-6 * (1 + u.norm()));
   }
   INFO("max |rho_robot - rho_direct| " << max_err);
   CHECK(max_err < 1e-8);

@@ -1,14 +1,15 @@
-// ControlLoop, simulate_sampled() and the recorded trajectory: limits on every command, each bound
-// of the goal tolerance and its documented defaults (1 cm, 1 degree, 0.01 m/s, 0.01 rad/s), the
-// measurement callback, the zero-order hold against the exact arc of a constant (v, omega), and
-// switch counts and times of a trajectory built by hand.
+// control_loop.hpp: limits on every command, the goal tolerance (each bound, its defaults), the
+// switch log, reset and set_goal, non-finite measurements, stop at goal, hysteresis.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <limits>
 
 #include "unicycle_control/control_loop.hpp"
+#include "unicycle_control/differential_drive.hpp"
 #include "unicycle_control/dynamic_controller.hpp"
 #include "unicycle_control/dynamic_model.hpp"
+#include "unicycle_control/goal_frame.hpp"
+#include "unicycle_control/input_limits.hpp"
 #include "unicycle_control/kinematic_controller.hpp"
 #include "unicycle_control/kinematic_model.hpp"
 #include "unicycle_control/sampled_simulation.hpp"
@@ -18,9 +19,115 @@
 using namespace unicycle_control;
 
 namespace {
+
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDegree = kPi / 180;
+
 }  // namespace
+
+TEST_CASE("control loop holds the command and keeps the law switch count and times", "[loop]") {
+  ControlLoop<DynamicControllerd> loop;
+  DynamicStated s;
+  s << 0, 2, 0, 0, 0;
+  const auto first = loop.update(0.0, s);
+  CHECK(first.law == Law::kSingularity);  // (0, 2, 0) is on the singular set
+  CHECK(first.status == LoopStatus::kRunning);
+  CHECK(loop.command() == first.command);
+  CHECK(loop.switch_count() == 0);
+  const auto records = simulate_sampled(DynamicModeld{}, loop, s, {0.01, 1e-3, 40.0});
+  // The sampled run matches the continuous one of README: one switch, near 1.67 s.
+  CHECK(loop.switch_count() == 1);
+  REQUIRE(loop.switch_log().size() == 1);
+  CHECK(std::abs(loop.switch_log()[0] - 1.67) < 0.02);
+  CHECK(loop.goal_reached());
+  CHECK(records.back().status == LoopStatus::kGoalReached);
+  CHECK(records.back().command.norm() < 0.05);  // the law keeps acting, gently
+  // Reset forgets everything; a new goal is then driven to.
+  loop.reset();
+  CHECK(loop.switch_count() == 0);
+  CHECK(!loop.goal_reached());
+  REQUIRE(loop.set_goal(Posed(1.0, -1.0, kPi / 2)));
+  const auto again =
+      simulate_sampled(DynamicModeld{}, loop, records.back().state, {0.01, 1e-3, 60.0});
+  CHECK(loop.goal_reached());
+  const DynamicStated end = again.back().state;
+  CHECK((end.head<2>() - Eigen::Vector2d(1.0, -1.0)).norm() < 0.011);
+  CHECK(std::abs(wrap_angle(end[2] - kPi / 2)) < 0.02);
+}
+
+TEST_CASE("stop at goal latches a zero command on a kinematic base", "[loop]") {
+  ControlLoopParams<double> params;
+  params.stop_at_goal = true;
+  ControlLoop<KinematicControllerd> loop({}, params);
+  REQUIRE(loop.set_goal(Posed(0.5, 0.5, 1.0)));
+  const auto records =
+      simulate_sampled(KinematicModeld{}, loop, Posed(0, 2, 0), {0.01, 1e-3, 30.0});
+  std::size_t first = records.size();
+  for (std::size_t i = 0; i < records.size(); ++i) {
+    if (records[i].status == LoopStatus::kGoalReached) {
+      first = i;
+      break;
+    }
+  }
+  REQUIRE(first < records.size());
+  for (std::size_t i = first; i < records.size(); ++i) {
+    CHECK(records[i].status == LoopStatus::kGoalReached);
+    CHECK(records[i].command == Velocityd::Zero());
+    CHECK(records[i].state == records[first].state);  // a kinematic robot stops dead
+  }
+  CHECK((records.back().state.head<2>() - Eigen::Vector2d(0.5, 0.5)).norm() <= 0.01);
+}
+
+TEST_CASE("control loop gives a zero command and a status for non-finite measurements", "[loop]") {
+  ControlLoop<DynamicControllerd> loop;
+  DynamicStated s;
+  s << 0.5, 1, 0.2, 0.1, 0;
+  const auto ok = loop.update(0.0, s);
+  REQUIRE(ok.status == LoopStatus::kRunning);
+  for (double bad :
+       {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(),
+        -std::numeric_limits<double>::infinity()}) {
+    for (int i = 0; i < 5; ++i) {
+      DynamicStated m = s;
+      m[i] = bad;
+      const auto out = loop.update(0.01, m);
+      CHECK(out.status == LoopStatus::kInvalidMeasurement);
+      CHECK(out.command == Wrenchd::Zero());
+    }
+    CHECK(loop.update(bad, s).status == LoopStatus::kInvalidMeasurement);
+  }
+  CHECK_FALSE(loop.set_goal(Posed(0, std::numeric_limits<double>::quiet_NaN(), 0)));
+  // A good measurement afterwards resumes control with the law kept.
+  const auto resumed = loop.update(0.02, s);
+  CHECK(resumed.status == LoopStatus::kRunning);
+  CHECK(resumed.command.allFinite());
+  CHECK(resumed.law == ok.law);
+  CHECK(loop.switch_count() == 0);
+}
+
+TEST_CASE("hysteresis off is the paper's rule and on suppresses chatter", "[loop]") {
+  // A measurement sequence whose |eta| alternates around eta_bar = 3: 2.9, 3.1, 2.9, ...
+  // Without hysteresis every sample switches; with h = 0.5 the invariant law is kept.
+  const auto state_with_eta = [](double eta) {
+    const IntegratorStated x(0.6, 0.8, eta);  // r = 1, so eta = x3
+    return pose_from_integrator(x);
+  };
+  ControlLoop<KinematicControllerd> plain;
+  KinematicControllerParamsd with_h;
+  with_h.eta_hysteresis = 0.5;
+  ControlLoop<KinematicControllerd> hysteretic(with_h);
+  const KinematicControllerd paper;
+  for (int k = 0; k < 20; ++k) {
+    const Posed pose = state_with_eta(k % 2 == 0 ? 2.9 : 3.1);
+    const auto a = plain.update(0.1 * k, pose);
+    CHECK(a.law == paper.select_law(pose));  // h = 0: exactly the memoryless rule
+    CHECK(a.command == paper(pose));
+    hysteretic.update(0.1 * k, pose);
+  }
+  CHECK(plain.switch_count() == 19);
+  CHECK(hysteretic.switch_count() == 0);
+  CHECK(hysteretic.law() == Law::kInvariant);
+}
 
 TEST_CASE("control loop applies its limits to every command", "[loop]") {
   const Posed far(6.0, -4.0, 2.5);
@@ -105,100 +212,6 @@ TEST_CASE("goal is reached only when position heading speed and turn rate are al
   CHECK_FALSE(kinematic.goal_reached());
 }
 
-TEST_CASE("simulate sampled feeds the loop what measure returns", "[sampled]") {
-  // The loop sees measure(t, state); the records keep the true state.
-  ControlLoop<KinematicControllerd> loop;
-  const Posed start(2.0, -1.0, 0.3);
-  int calls = 0;
-  const auto records = simulate_sampled(KinematicModeld{}, loop, start, {0.1, 0.01, 1.0},
-                                        [&](double t, const Posed& s) {
-                                          CHECK(t == Approx(0.1 * calls).margin(1e-12));
-                                          ++calls;
-                                          return Posed(s + Posed(0.5, 0.0, 0.0));
-                                        });
-  CHECK(calls == 10);
-  REQUIRE(records.size() == 10);
-  CHECK(records[0].state == start);
-  const KinematicControllerd controller;
-  CHECK(records[0].command == controller(start + Posed(0.5, 0.0, 0.0)));
-  CHECK(records[0].command != controller(start));
-  // A measurement that is never finite: every update commands zero, and the robot stays put.
-  ControlLoop<KinematicControllerd> blind;
-  const auto stuck =
-      simulate_sampled(KinematicModeld{}, blind, start, {0.1, 0.01, 1.0}, [](double, const Posed&) {
-        return Posed::Constant(std::numeric_limits<double>::quiet_NaN());
-      });
-  for (const auto& r : stuck) {
-    CHECK(r.status == LoopStatus::kInvalidMeasurement);
-    CHECK(r.command == Velocityd::Zero());
-    CHECK(r.state == start);
-  }
-}
-
-TEST_CASE("simulate sampled holds each command over its period along the exact arc", "[sampled]") {
-  // Between updates the kinematic robot drives a constant (v, omega): the arc
-  // x = x0 + v/w (sin(th0 + w T) - sin th0), y = y0 - v/w (cos(th0 + w T) - cos th0).
-  ControlLoop<KinematicControllerd> loop;
-  const Posed start(3.0, 1.0, -0.4);
-  const double period = 0.05;
-  const auto records = simulate_sampled(KinematicModeld{}, loop, start, {period, 0.005, 0.5});
-  REQUIRE(records.size() == 10);
-  for (std::size_t k = 0; k + 1 < records.size(); ++k) {
-    INFO("update " << k);
-    CHECK(records[k].t == Approx(period * static_cast<double>(k)).margin(1e-15));
-    const Posed& p = records[k].state;
-    const double v = records[k].command[0], w = records[k].command[1];
-    REQUIRE(std::abs(w) > 1e-3);
-    const Posed exact(p[0] + v / w * (std::sin(p[2] + w * period) - std::sin(p[2])),
-                      p[1] - v / w * (std::cos(p[2] + w * period) - std::cos(p[2])),
-                      p[2] + w * period);
-    CHECK((records[k + 1].state - exact).norm() < 1e-11);
-  }
-}
-
-TEST_CASE("simulate records every step at k dt and the final state's command", "[simulation]") {
-  const KinematicControllerd controller;
-  const Posed start(1.0, 1.0, 0.2);
-  const auto run = simulate(KinematicModeld{}, controller, start, {0.01, 0.5});
-  REQUIRE(run.samples.size() == 51);
-  CHECK(run.samples.front().state == start);
-  CHECK(run.samples.front().input == controller(start));
-  for (std::size_t k = 0; k < run.samples.size(); ++k) {
-    CHECK(run.samples[k].t == 0.01 * static_cast<double>(k));
-  }
-  const auto& last = run.samples.back();
-  CHECK(last.input == controller(last.state));
-  CHECK(last.law == controller.compute(last.state).law);
-  // Each step advances the state by the held law's RK4 step.
-  const auto step = closed_loop_step(KinematicModeld{}, controller, start, 0.0, 0.01);
-  CHECK(run.samples[1].state == step.next);
-}
-
-TEST_CASE("trajectory counts law changes and reports their times", "[simulation]") {
-  Trajectory<Posed, Velocityd> run;
-  const Law sequence[] = {Law::kSingularity, Law::kSingularity, Law::kInvariant,
-                          Law::kInvariant,   Law::kSingularity, Law::kInvariant};
-  for (int k = 0; k < 6; ++k) {
-    run.samples.push_back({0.5 * k, Posed::Zero(), Velocityd::Zero(), sequence[k]});
-  }
-  CHECK(run.switch_count() == 3);
-  CHECK(run.switch_times() == std::vector<double>{1.0, 2.0, 2.5});
-  Trajectory<Posed, Velocityd> steady;
-  for (int k = 0; k < 4; ++k) {
-    steady.samples.push_back({0.5 * k, Posed::Zero(), Velocityd::Zero(), Law::kInvariant});
-  }
-  CHECK(steady.switch_count() == 0);
-  CHECK(steady.switch_times().empty());
-  // A change between the first two samples counts too.
-  Trajectory<Posed, Velocityd> early;
-  for (const Law law : {Law::kSingularity, Law::kInvariant, Law::kInvariant}) {
-    early.samples.push_back(
-        {0.5 * static_cast<double>(early.samples.size()), Posed::Zero(), Velocityd::Zero(), law});
-  }
-  CHECK(early.switch_count() == 1);
-  CHECK(early.switch_times() == std::vector<double>{0.5});
-}
-
 TEST_CASE("the loop's law switches are logged at the update times", "[loop]") {
   // Alternating |eta| 2.9 / 3.1 around eta_bar = 3 at r = 1: a switch at every update after the
   // first, each logged at that update's time.
@@ -268,90 +281,15 @@ TEST_CASE("reset and set goal return the loop to its state before the first upda
   CHECK_FALSE(loop.goal_reached());
 }
 
-TEMPLATE_TEST_CASE("limits turn a NaN input into zero and keep infinities at the bound", "[limits]",
-                   float, double) {
-  using S = TestType;
-  const S nan = std::numeric_limits<S>::quiet_NaN();
-  const S inf = std::numeric_limits<S>::infinity();
-  for (const LimitMode mode : {LimitMode::kClamp, LimitMode::kPreserveDirection}) {
-    const VelocityLimits<S> limits{S(2), S(3), mode};
-    CHECK(limit(Velocity<S>(nan, S(1)), limits) == Velocity<S>(S(0), S(1)));
-    CHECK(limit(Velocity<S>(S(1), nan), limits) == Velocity<S>(S(1), S(0)));
-    CHECK(limit(Wrench<S>(nan, nan), WrenchLimits<S>{S(5), S(5), mode}) == Wrench<S>::Zero());
-    const Velocity<S> big = limit(Velocity<S>(inf, -inf), limits);
-    CHECK(big[0] == S(2));
-    CHECK(big[1] == S(-3));
-  }
-  // Direction kept: (4, 1) against |v| <= 2, |w| <= 3 scales both by 1/2.
-  const Velocity<S> kept =
-      limit(Velocity<S>(S(4), S(1)), VelocityLimits<S>{S(2), S(3), LimitMode::kPreserveDirection});
-  CHECK(kept[0] == S(2));
-  CHECK(kept[1] == S(0.5));
-  // The second bound binds after the first: (4, 6) against (2, 1) scales by 1/6.
-  const Velocity<S> both =
-      limit(Velocity<S>(S(4), S(6)), VelocityLimits<S>{S(2), S(1), LimitMode::kPreserveDirection});
-  CHECK(both[0] == Approx(S(4) / S(6)).epsilon(1e-6));
-  CHECK(both[1] == Approx(S(1)).epsilon(1e-6));
-}
-
-TEST_CASE("simulate sampled splits each period into round of period over physics dt RK4 steps",
-          "[sampled]") {
-  // Documented: control_period is split into round(control_period / physics_dt) equal RK4 steps.
-  // With T = 0.3 and physics_dt = 0.11 that is 3 steps of 0.1 (not 2 of 0.15, nor of 0.11): the
-  // first period must equal three rk4_step() calls of 0.1 under the held command, to the bit.
-  ControlLoop<DynamicControllerd> loop;
-  DynamicStated start;
-  start << 2.0, -1.0, 0.5, 0.4, -0.3;
-  const DynamicModeld model;
-  const auto records = simulate_sampled(model, loop, start, {0.3, 0.11, 0.6});
-  REQUIRE(records.size() == 2);
-  const Wrenchd held = records[0].command;
-  const auto rhs = [&](double, const DynamicStated& s) { return model.derivative(s, held); };
-  DynamicStated manual = start;
-  for (int j = 0; j < 3; ++j) manual = rk4_step(rhs, 0.1 * j, manual, 0.1);
-  CHECK(records[1].state == manual);
-  DynamicStated two = start;
-  for (int j = 0; j < 2; ++j) two = rk4_step(rhs, 0.15 * j, two, 0.15);
-  CHECK((records[1].state - two).norm() > 1e-9);  // the step count is visible at this size
-}
-
-TEST_CASE("simulate and simulate sampled refuse invalid options naming the field", "[simulation]") {
-  const auto message = [](auto&& run) {
-    try {
-      run();
-    } catch (const InvalidParameter& e) {
-      return std::string(e.what());
-    }
-    return std::string("no exception");
-  };
-  ControlLoop<KinematicControllerd> loop;
-  const Posed start(1.0, 0.0, 0.0);
-  CHECK_THAT(message([&] {
-               simulate_sampled(KinematicModeld{}, loop, start, {0.0, 1e-3, 1.0});
-             }),
-             Catch::Matchers::Contains("SampledSimulationOptions::control_period = 0"));
-  CHECK_THAT(message([&] {
-               simulate_sampled(KinematicModeld{}, loop, start, {0.01, 0.02, 1.0});
-             }),
-             Catch::Matchers::Contains("SampledSimulationOptions::physics_dt = 0.02"));
-  CHECK_THAT(message([&] {
-               simulate(KinematicModeld{}, KinematicControllerd{}, start, {-1, 1});
-             }),
-             Catch::Matchers::Contains("SimulationOptions::dt = -1"));
-  CHECK_THAT(message([&] {
-               simulate(KinematicModeld{}, KinematicControllerd{}, start, {0.1, 0});
-             }),
-             Catch::Matchers::Contains("SimulationOptions::duration = 0"));
-}
-
-TEST_CASE("a run shorter than half a step records the start alone", "[simulation]") {
-  // round(duration / dt) = 0 steps: one sample, at t = 0, with the start's command.
-  const KinematicControllerd controller;
-  const Posed start(1.0, 2.0, 0.5);
-  const auto run = simulate(KinematicModeld{}, controller, start, {1e-3, 4e-4});
-  REQUIRE(run.samples.size() == 1);
-  CHECK(run.samples[0].t == 0.0);
-  CHECK(run.samples[0].state == start);
-  CHECK(run.samples[0].input == controller(start));
-  CHECK(run.switch_count() == 0);
+TEST_CASE("goal tolerance contains is the loop's goal test on poses and dynamic states", "[loop]") {
+  const GoalToleranced tol;                       // 1 cm, 1 degree, 0.01 m/s, 0.01 rad/s
+  CHECK(tol.contains(Posed(0.006, 0.008, 0.0)));  // exactly 1 cm away: inclusive
+  CHECK_FALSE(tol.contains(Posed(0.006, 0.0081, 0.0)));
+  CHECK(tol.contains(Posed(0.0, 0.0, -tol.heading)));
+  CHECK_FALSE(tol.contains(Posed(0.0, 0.0, 1.01 * tol.heading)));
+  CHECK(tol.contains(Posed(0.0, 0.0, 2 * kPi)));  // theta is wrapped first
+  CHECK(tol.contains(DynamicStated(0.0, 0.0, 0.0, 0.01, -0.01)));
+  CHECK_FALSE(tol.contains(DynamicStated(0.0, 0.0, 0.0, 0.011, 0.0)));
+  CHECK_FALSE(tol.contains(DynamicStated(0.0, 0.0, 0.0, 0.0, -0.011)));
+  CHECK_FALSE(tol.contains(DynamicStated(0.02, 0.0, 0.0, 0.0, 0.0)));
 }

@@ -12,13 +12,13 @@
 
 #include <cmath>
 #include <optional>
-#include <type_traits>
 
 #include "unicycle_control/control_output.hpp"
 #include "unicycle_control/detail/numeric.hpp"
 #include "unicycle_control/detail/validation.hpp"
 #include "unicycle_control/goal_frame.hpp"
 #include "unicycle_control/input_limits.hpp"
+#include "unicycle_control/record.hpp"
 #include "unicycle_control/state.hpp"
 #include "unicycle_control/switch_log.hpp"
 
@@ -39,6 +39,24 @@ struct GoalTolerance {
     detail::require_positive("GoalTolerance::speed", speed);
     detail::require_positive("GoalTolerance::turn_rate", turn_rate);
   }
+
+  /// @brief Whether a pose seen from the goal's frame (GoalFrame::relative) is within the
+  /// position and heading bounds; θ is wrapped first.
+  bool contains(const Pose<Scalar>& relative) const noexcept {
+    using std::abs;
+    const Scalar x = relative[state_index::kX];
+    const Scalar y = relative[state_index::kY];
+    return x * x + y * y <= position * position &&
+           abs(wrap_angle(relative[state_index::kTheta])) <= heading;
+  }
+
+  /// @brief As contains(pose), and |v| ≤ speed, |ω| ≤ turn_rate.
+  bool contains(const DynamicState<Scalar>& relative) const noexcept {
+    using std::abs;
+    return contains(Pose<Scalar>(relative.template head<3>())) &&
+           abs(relative[state_index::kV]) <= speed &&
+           abs(relative[state_index::kOmega]) <= turn_rate;
+  }
 };
 
 /// @brief Behaviour of a ControlLoop beyond the controller's own parameters (the η switch's
@@ -55,13 +73,6 @@ struct ControlLoopParams {
   void validate() const { tolerance.validate(); }
 };
 
-/// @brief What the last update() did.
-enum class LoopStatus {
-  kRunning,             ///< a law's command is out
-  kGoalReached,         ///< within tolerance now (or stopped there, with stop_at_goal)
-  kInvalidMeasurement,  ///< the measurement or time was not finite: command zero
-};
-
 /// @brief A switched controller (KinematicController, DynamicController or
 /// TrackedKinematicController) run as a sampled-data control loop towards a goal pose.
 ///
@@ -76,8 +87,6 @@ class ControlLoop {
   using Input = typename Controller::Input;
   using Scalar = typename State::Scalar;
   using Limits = typename Controller::Limits;
-  /// Whether the state carries (v, ω), which the goal tolerance then bounds too.
-  static constexpr bool kHasVelocities = std::is_same_v<State, DynamicState<Scalar>>;
 
   /// @brief The result of one update().
   struct Output {
@@ -133,7 +142,7 @@ class ControlLoop {
     last_theta_ = theta;
     relative[state_index::kTheta] = heading_;
 
-    const bool within = within_tolerance(relative);
+    const bool within = params_.tolerance.contains(relative);
     reached_ = reached_ || within;
     if (reached_ && params_.stop_at_goal) {
       started_ = true;
@@ -175,20 +184,6 @@ class ControlLoop {
       if (!detail::is_finite(v[i])) return false;
     }
     return true;
-  }
-
-  bool within_tolerance(const State& relative) const noexcept {
-    using std::abs;
-    const GoalTolerance<Scalar>& tol = params_.tolerance;
-    const Scalar x = relative[state_index::kX];
-    const Scalar y = relative[state_index::kY];
-    bool ok = x * x + y * y <= tol.position * tol.position &&
-              abs(wrap_angle(relative[state_index::kTheta])) <= tol.heading;
-    if constexpr (kHasVelocities) {
-      ok = ok && abs(relative[state_index::kV]) <= tol.speed &&
-           abs(relative[state_index::kOmega]) <= tol.turn_rate;
-    }
-    return ok;
   }
 
   Controller controller_;

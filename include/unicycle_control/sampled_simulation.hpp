@@ -1,16 +1,25 @@
 /// @file
 /// @brief Sampled-data closed loop: a ControlLoop updated every control period, its command held
 /// (zero-order hold) while RK4 integrates the continuous model at a finer physics step.
+///
+/// Two hooks put the robot's imperfections between the loop and the model, so a study never
+/// rewrites the loop: `measure(t, state)` is what the loop sees (noise, bias, a stale pose) and
+/// `actuate(t, state, command)` is what the model gets (saturation, wheel limits, a delay; it may
+/// keep state of its own, a mutable lambda for instance). run_sampled() hands each update's
+/// Record to an observer and keeps nothing; simulate_sampled() records them all.
 #pragma once
 
 #include "unicycle_control/detail/aliases.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "unicycle_control/control_loop.hpp"
 #include "unicycle_control/detail/validation.hpp"
+#include "unicycle_control/record.hpp"
 #include "unicycle_control/rk4.hpp"
 
 namespace unicycle_control {
@@ -35,58 +44,100 @@ struct SampledSimulationOptions {
   }
 };
 
-/// @brief One control update: the true state, the held command, the law and the loop status.
-template <typename State, typename Input>
-struct SampledRecord {
-  typename State::Scalar t;  ///< time of the update [s]
-  State state;               ///< true (unmeasured) state at t
-  Input command;             ///< command held over [t, t + control_period)
-  Law law;
-  LoopStatus status;
+namespace detail {
+
+struct PerfectMeasurement {
+  template <typename Scalar, typename State>
+  const State& operator()(const Scalar& /*t*/, const State& state) const noexcept {
+    return state;
+  }
 };
 
-/// @brief Runs @p loop on @p model from @p initial: every control period the loop sees
-/// measure(t, state), and its command is held while the physics step integrates the model
-/// (control_period is split into round(control_period / physics_dt) equal RK4 steps).
-/// @param measure callable `measure(t, state)` returning the measured state (noise, bias...)
-/// @return one record per control update
+struct IdealActuator {
+  template <typename Scalar, typename State, typename Input>
+  const Input& operator()(const Scalar& /*t*/, const State& /*state*/,
+                          const Input& command) const noexcept {
+    return command;
+  }
+};
+
+}  // namespace detail
+
+/// @brief Runs @p loop on @p model from @p initial for options.duration: at every control period
+/// t the loop sees measure(t, state), the model gets actuate(t, state, command) held over the
+/// period (round(control_period / physics_dt) equal RK4 steps), and observe(record) sees the
+/// update's Record. Memory is constant whatever the duration.
+/// @param measure callable `measure(t, state)` returning the measured state
+/// @param actuate callable `actuate(t, state, command)` returning the input the model gets
+/// @param observe callable `observe(const Record<State, Input>&)`, once per update
+/// @return the state at the end of the run
 /// @throws InvalidParameter if @p options is invalid.
-template <typename Model, typename Loop, typename Measure>
-std::vector<SampledRecord<typename Model::State, typename Model::Input>> simulate_sampled(
+template <typename Model, typename Loop, typename Measure, typename Actuate, typename Observe>
+typename Model::State run_sampled(
     const Model& model, Loop& loop, const typename Model::State& initial,
-    const SampledSimulationOptions<typename Model::State::Scalar>& options, Measure&& measure) {
+    const SampledSimulationOptions<typename Model::State::Scalar>& options, Measure&& measure,
+    Actuate&& actuate, Observe&& observe) {
   using std::round;
   using State = typename Model::State;
+  using Input = typename Model::Input;
   using Scalar = typename State::Scalar;
   static_assert(std::is_same_v<State, typename Loop::State>,
-                "simulate_sampled: the loop must act on the model's state type");
+                "run_sampled: the loop must act on the model's state type");
+  static_assert(std::is_same_v<Input, typename Loop::Input>,
+                "run_sampled: the loop must command the model's input type");
   options.validate();
   const auto updates = static_cast<long>(round(options.duration / options.control_period));
   const auto substeps =
       std::max(1L, static_cast<long>(round(options.control_period / options.physics_dt)));
   const Scalar h = options.control_period / Scalar(substeps);
-  std::vector<SampledRecord<State, typename Model::Input>> records;
-  records.reserve(static_cast<std::size_t>(updates));
   State state = initial;
   for (long k = 0; k < updates; ++k) {
     const Scalar t = Scalar(k) * options.control_period;
     const auto out = loop.update(t, measure(t, state));
-    records.push_back({t, state, out.command, out.law, out.status});
+    const Input applied = actuate(t, state, out.command);
+    observe(Record<State, Input>{t, state, out.command, applied, out.law, out.status});
     const auto rhs = [&](const Scalar& /*t*/, const State& s) {
-      return model.derivative(s, out.command);
+      return model.derivative(s, applied);
     };
     for (long j = 0; j < substeps; ++j) state = rk4_step(rhs, t + Scalar(j) * h, state, h);
   }
+  return state;
+}
+
+/// @brief run_sampled() with every update's Record kept.
+/// @return one Record per control update
+/// @throws InvalidParameter if @p options is invalid.
+template <typename Model, typename Loop, typename Measure, typename Actuate>
+std::vector<Record<typename Model::State, typename Model::Input>> simulate_sampled(
+    const Model& model, Loop& loop, const typename Model::State& initial,
+    const SampledSimulationOptions<typename Model::State::Scalar>& options, Measure&& measure,
+    Actuate&& actuate) {
+  using std::round;
+  options.validate();
+  std::vector<Record<typename Model::State, typename Model::Input>> records;
+  records.reserve(static_cast<std::size_t>(round(options.duration / options.control_period)));
+  run_sampled(model, loop, initial, options, std::forward<Measure>(measure),
+              std::forward<Actuate>(actuate),
+              [&records](const auto& record) { records.push_back(record); });
   return records;
 }
 
-/// @brief simulate_sampled() with perfect measurement.
+/// @brief simulate_sampled() with an ideal actuator: the model gets the loop's command.
+template <typename Model, typename Loop, typename Measure>
+std::vector<Record<typename Model::State, typename Model::Input>> simulate_sampled(
+    const Model& model, Loop& loop, const typename Model::State& initial,
+    const SampledSimulationOptions<typename Model::State::Scalar>& options, Measure&& measure) {
+  return simulate_sampled(model, loop, initial, options, std::forward<Measure>(measure),
+                          detail::IdealActuator{});
+}
+
+/// @brief simulate_sampled() with perfect measurement and an ideal actuator.
 template <typename Model, typename Loop>
-std::vector<SampledRecord<typename Model::State, typename Model::Input>> simulate_sampled(
+std::vector<Record<typename Model::State, typename Model::Input>> simulate_sampled(
     const Model& model, Loop& loop, const typename Model::State& initial,
     const SampledSimulationOptions<typename Model::State::Scalar>& options) {
-  return simulate_sampled(model, loop, initial, options,
-                          [](const auto& /*t*/, const auto& state) { return state; });
+  return simulate_sampled(model, loop, initial, options, detail::PerfectMeasurement{},
+                          detail::IdealActuator{});
 }
 
 UNICYCLE_CONTROL_SCALAR_ALIASES(SampledSimulationOptions);

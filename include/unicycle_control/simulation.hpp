@@ -15,6 +15,7 @@
 #include "unicycle_control/detail/closed_loop_rhs.hpp"
 #include "unicycle_control/detail/validation.hpp"
 #include "unicycle_control/heading_trig.hpp"
+#include "unicycle_control/record.hpp"
 #include "unicycle_control/rk4.hpp"
 #include "unicycle_control/state.hpp"
 
@@ -33,20 +34,11 @@ struct SimulationOptions {
   }
 };
 
-/// @brief One recorded instant: the state and the command applied from it.
-template <typename State, typename Input>
-struct Sample {
-  typename State::Scalar t;  ///< time [s]
-  State state;               ///< model state at t
-  Input input;               ///< command at t (held law, evaluated at the step's start)
-  Law law;                   ///< law active over the step starting at t
-};
-
 /// @brief A recorded closed-loop run.
 template <typename State, typename Input>
 struct Trajectory {
   using Scalar = typename State::Scalar;
-  std::vector<Sample<State, Input>> samples;  ///< in time order, samples.front().t = 0
+  std::vector<Record<State, Input>> samples;  ///< in time order, samples.front().t = 0
 
   /// @brief The number of changes of the active law over the run.
   int switch_count() const noexcept {
@@ -125,11 +117,13 @@ Trajectory<typename Model::State, typename Model::Input> simulate(
   for (long k = 0; k < steps; ++k) {
     const Scalar t = Scalar(k) * options.dt;  // no accumulated rounding in t
     const auto step = closed_loop_step(model, controller, state, t, options.dt);
-    trajectory.samples.push_back({t, state, step.output.input, step.output.law});
+    trajectory.samples.push_back(
+        {t, state, step.output.input, step.output.input, step.output.law, LoopStatus::kRunning});
     state = step.next;
   }
   const ControlOutput<typename Model::Input> last = controller.compute(state);
-  trajectory.samples.push_back({Scalar(steps) * options.dt, state, last.input, last.law});
+  trajectory.samples.push_back(
+      {Scalar(steps) * options.dt, state, last.input, last.input, last.law, LoopStatus::kRunning});
   return trajectory;
 }
 
