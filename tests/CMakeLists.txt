@@ -178,6 +178,13 @@ if(UNICYCLE_CONTROL_BUILD_EXAMPLES)
     FAIL_REGULAR_EXPRESSION "FAILED")
 endif()
 
+# Every citation of docs/derivations.md resolves; every header README names exists.
+if(Python3_FOUND)
+  add_test(NAME docs_citations_resolve
+    COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_citations.py ${PROJECT_SOURCE_DIR})
+  set_tests_properties(docs_citations_resolve PROPERTIES PASS_REGULAR_EXPRESSION " 0 problems")
+endif()
+
 # The mutation tool's generator (tests/mutation), on snippets whose mutants are known by hand.
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_FOUND)

@@ -1,4 +1,4 @@
-// The paper's equations written a second time, directly from equations.md, in plain double
+// The paper's equations written a second time, directly from docs/derivations.md, in plain double
 // arithmetic on std::array: no library code, no Eigen, no shared helpers. Tests compare the
 // library against these, so a wrong sign, gain or term in either shows as a mismatch.
 #pragma once

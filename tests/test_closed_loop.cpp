@@ -1,4 +1,4 @@
-// Closed loops simulated with simulate(): the solutions derived in equations.md, the switch
+// Closed loops simulated with simulate(): the solutions derived in docs/derivations.md, the switch
 // counts from the parallel-parking start, and the robot simulations checked against (4) and (5)
 // integrated directly.
 #include <catch2/catch.hpp>

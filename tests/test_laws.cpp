@@ -1,4 +1,4 @@
-// Laws (6)-(9), eta and the switch: the closed-loop identities of equations.md evaluated at
+// Laws (6)-(9), eta and the switch: the closed-loop identities of docs/derivations.md evaluated at
 // sampled states, and finite outputs on and near the singular set.
 #include <catch2/catch.hpp>
 #include <cmath>

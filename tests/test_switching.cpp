@@ -1,6 +1,6 @@
 // The η switch: η's value and sign, the rule's closed boundary D_η̄ = {|η| ≥ η̄}, the
 // saturation of the singular term at |η| = 1/ε, hysteresis as a threshold of η̄ + h on each of
-// the three controllers, and the switch log past its capacity. Truths: equations.md's
+// the three controllers, and the switch log past its capacity. Truths: docs/derivations.md's
 // definitions evaluated by hand on exactly representable states.
 #include <catch2/catch.hpp>
 #include <cmath>

@@ -83,7 +83,7 @@ class DynamicInvariantLaw {
 /// @brief Singularity law (9): u1 = ks2 ẋ1 + ks1 x1 + kd, u2 = ks2 ẋ2 + ks1 x2 + kd.
 ///
 /// Closed loop: ẍi = ks2 ẋi + ks1 xi + kd, whose roots ½ks2 ± ½√(ks2² + 4 ks1) have one positive
-/// (Prop. 3.5 prints a sign slip, equations.md note 3): x1, x2 grow and leave G_η̄.
+/// (Prop. 3.5 prints a sign slip, docs/derivations.md, note 3): x1, x2 grow and leave G_η̄.
 template <typename Scalar>
 class DynamicSingularityLaw {
  public:

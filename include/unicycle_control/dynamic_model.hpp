@@ -49,8 +49,8 @@ class DynamicModel {
 
  private:
   DynamicModelParams<Scalar> params_;
-  // 1/m [1/kg] and 1/I [1/(kg m²)]: multiplying by them rather than dividing by m and I takes 8 %
-  // off a closed-loop step (README, Performance); results differ from F/m in the last bit.
+  // 1/m [1/kg] and 1/I [1/(kg m²)]: a multiply per stage instead of a division, which is slower
+  // (README, Performance, measures the step); results differ from F/m in the last bit.
   Scalar inverse_mass_;
   Scalar inverse_inertia_;
 };

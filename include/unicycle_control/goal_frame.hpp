@@ -1,7 +1,7 @@
 /// @file
 /// @brief Stabilising any goal pose: the robot's pose expressed in the goal's frame, θ wrapped.
 ///
-/// The paper stabilises the origin (equations.md, note 8). The laws see the robot's pose
+/// The paper stabilises the origin (docs/derivations.md, note 8). The laws see the robot's pose
 /// relative to the goal; the commands (v, ω) and (F, N) act in the robot's body frame, so they
 /// need no transforming back.
 #pragma once

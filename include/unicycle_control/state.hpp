@@ -3,7 +3,7 @@
 ///
 /// All quantities are SI: metres, radians, seconds, kilograms, newtons. The pose (x, y) is the
 /// centre of the wheel axle in the world frame, θ the heading from the world x-axis,
-/// counter-clockwise positive. The transforms do not wrap θ: x1 = θ as given (equations.md,
+/// counter-clockwise positive. The transforms do not wrap θ: x1 = θ as given (docs/derivations.md,
 /// note 6); wrap it before calling them when θ may have wound up.
 #pragma once
 

@@ -2,8 +2,8 @@
 /// @brief The paper's sufficient conditions on the gains, reported rather than enforced.
 ///
 /// They are sufficient, not necessary: Table 1's dynamic gains violate the damping conditions
-/// and the closed loop is still stable, only underdamped (equations.md, note 2). Conditions that
-/// depend on the initial state (η̄ and kd bounds in Props. 3.3, 3.5) are not covered.
+/// and the closed loop is still stable, only underdamped (docs/derivations.md, note 2). Conditions
+/// that depend on the initial state (η̄ and kd bounds in Props. 3.3, 3.5) are not covered.
 #pragma once
 
 #include <vector>

@@ -3,7 +3,7 @@
 ///
 /// The parameter structs default to these values; they are also reachable by name here. Table 1
 /// gives no switching threshold η̄, no force or torque limits, and does not say whether the
-/// velocity-tracking gain is scaled by m and I (equations.md, notes 1 and 4).
+/// velocity-tracking gain is scaled by m and I (docs/derivations.md, notes 1 and 4).
 #pragma once
 
 namespace unicycle_control::table1 {

@@ -2,9 +2,9 @@
 /// @brief Coordinate and input transforms (2), (3) between the unicycle and the nonholonomic
 /// integrator (4) / extended nonholonomic double integrator (5), and their inverses.
 ///
-/// Derivations are in equations.md: along the robot ż1 = ω, ż2 = v − ω z3, ż3 = ω z2, so
-/// ẋ1 = ω and ẋ2 = v − ω z3; differentiating once more, z̈2 = v̇ − ω̇ z3 − ω² z2.
-/// θ is used as given (not wrapped): x1 = θ.
+/// Derivations: docs/derivations.md, sections 2-4. Along the robot ż1 = ω, ż2 = v − ω z3, ż3 = ω
+/// z2, so ẋ1 = ω and ẋ2 = v − ω z3; differentiating once more, z̈2 = v̇ − ω̇ z3 − ω² z2. θ is used as
+/// given (not wrapped): x1 = θ.
 #pragma once
 
 #include <cmath>

@@ -18,7 +18,7 @@
 namespace unicycle_control {
 
 /// @brief Velocity-tracking feedback. Table 1's "feedback gain = 200" does not say whether it
-/// multiplies m and I (equations.md, note 4); here each gain carries its own units, so
+/// multiplies m and I (docs/derivations.md, note 4); here each gain carries its own units, so
 /// `force_gain = 200` is the literal reading and `force_gain = 200 * m` the scaled one.
 template <typename Scalar>
 struct VelocityTrackingParams {

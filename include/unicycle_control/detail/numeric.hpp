@@ -58,7 +58,7 @@ Scalar eta_saturation() noexcept {
 
 /// @brief The singular term (x3 / r²) · (x1, x2) of laws (6) and (8), bounded and finite.
 ///
-/// |(x3 / r²) x_i| ≤ |x3| / r = |η| (equations.md, note 7). Where |η| ≤ 1/ε (tested as
+/// |(x3 / r²) x_i| ≤ |x3| / r = |η| (docs/derivations.md, note 7). Where |η| ≤ 1/ε (tested as
 /// (ε x3)² ≤ r², no square root, no overflow) it is computed with one division; beyond that the
 /// state is numerically on the singular set (r below one rounding unit of |x3|) and η saturates at
 /// ±1/ε. Where r² is below the smallest normal number, 1/r² could overflow: the term is dropped
