@@ -256,3 +256,34 @@ TEMPLATE_TEST_CASE("float and double both park with one switch", "[closed_loop]"
   CHECK(run.switch_count() == 1);
   CHECK(run.samples.back().state.norm() < S(1e-2));
 }
+
+TEST_CASE("the singularity law leaves the singular set at the derived escape time",
+          "[closed_loop]") {
+  // docs/derivations.md, section 5: from x1 = x2 = 0, law (7) keeps x1 = x2 and x3 constant, so
+  // |eta| reaches eta_bar at t* = ln(1 + ks |x3| / (sqrt(2) kp eta_bar)) / ks. The switch is
+  // recorded at the first step start past t*.
+  struct Case {
+    double ks, kp, eta_bar, y0;
+  };
+  for (const Case c :
+       {Case{2.0, 0.9, 3.0, 2.0}, Case{1.5, 0.7, 2.5, -1.0}, Case{0.8, 2.0, 1.0, 3.0}}) {
+    KinematicControllerParamsd p;
+    p.singularity.ks = c.ks;
+    p.singularity.kp = c.kp;
+    p.eta_bar = c.eta_bar;
+    const Posed start(0.0, c.y0, 0.0);  // x3 = -2 z3 = 2 y0
+    const double x3 = to_integrator(start)[2];
+    REQUIRE(x3 == 2 * c.y0);
+    const double t_star =
+        std::log(1 + c.ks * std::abs(x3) / (std::sqrt(2.0) * c.kp * c.eta_bar)) / c.ks;
+    for (const double dt : {1e-3, 1e-4}) {
+      INFO("ks " << c.ks << " kp " << c.kp << " eta_bar " << c.eta_bar << " dt " << dt);
+      const auto run =
+          simulate(KinematicModeld{}, KinematicControllerd(p), start, {dt, t_star + 1.0});
+      const std::vector<double> times = run.switch_times();
+      REQUIRE(times.size() == 1);
+      CHECK(times[0] >= t_star);
+      CHECK(times[0] <= t_star + dt * (1 + 1e-9));
+    }
+  }
+}
