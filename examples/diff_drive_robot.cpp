@@ -23,87 +23,83 @@ namespace {
 
 constexpr double kPhysicsDt = 1e-3;  // 1 kHz physics
 
-constexpr const char* kUsage = R"(usage: diff_drive_robot --goal x,y,theta [options]
-
-Parks a simulated differential-drive robot (Table 1's m = 10 kg, I = 15 kg m^2; wheels of
+constexpr const char* kDescription =
+    R"(Parks a simulated differential-drive robot (Table 1's m = 10 kg, I = 15 kg m^2; wheels of
 radius 0.1 m on a 0.5 m track) at the goal pose. Physics runs at 1 kHz; the controller runs at
 --rate and its command is held between updates; wheel torques are limited per wheel keeping the
-direction of (F, N).
+direction of (F, N).)";
 
-options:
-  --goal x,y,theta        goal pose [m, m, rad] (required)
-  --start x,y,theta       start pose, at rest                      (default: 0,0,0)
-  --controller C          dynamic | kinematic (velocity-tracked)   (default: dynamic)
-  --rate HZ               control rate [Hz], 1..1000               (default: 50)
-  --max-wheel-torque NM   per-wheel torque bound [N m] > 0         (default: 5)
-  --noise-position M      std. dev. of measured x and y [m] >= 0   (default: 0)
-  --noise-heading RAD     std. dev. of measured theta [rad] >= 0   (default: 0)
-  --seed N                noise seed                               (default: 1)
-  --eta-hysteresis H      hysteresis on the eta switch >= 0        (default: 0)
-  --duration S            simulated time [s] > 0                   (default: 60)
-  --progress S            progress line every S seconds > 0        (default: 5)
-  --csv FILE              one row per control update
-  --help                  print this help
-
-The goal counts as reached within 1 cm, 1 degree, 0.01 m/s and 0.01 rad/s.
-)";
+constexpr const char* kFooter =
+    "The goal counts as reached within 1 cm, 1 degree, 0.01 m/s and 0.01 rad/s.";
 
 struct Options {
-  std::optional<uc::Posed> goal;
+  uc::Posed goal = uc::Posed::Zero();
   uc::Posed start = uc::Posed::Zero();
   bool dynamic = true;
   double rate = 50;
   double max_wheel_torque = 5;
   double noise_position = 0;
   double noise_heading = 0;
-  unsigned long seed = 1;
+  double seed = 1;
   double eta_hysteresis = 0;
   double duration = 60;
   double progress = 5;
   std::string csv;
 };
 
-uc::Posed pose_of(const std::vector<double>& v) { return {v[0], v[1], v[2]}; }
+// A pose flag "x,y,theta".
+CLI::Option* add_pose(CLI::App& app, const std::string& flag, uc::Posed& pose,
+                      const std::string& help) {
+  return app.add_option_function<std::string>(
+      flag,
+      [flag, &pose](const std::string& text) {
+        const std::vector<double> v = cli::parse_list(flag, text, 3);
+        pose = uc::Posed(v[0], v[1], v[2]);
+      },
+      help);
+}
 
 Options parse(int argc, char** argv) {
   Options o;
-  cli::parse_flags(argc, argv, 1, kUsage, [&](const std::string& flag, const std::string& value) {
-    if (flag == "--goal") {
-      o.goal = pose_of(cli::parse_triple(flag, value));
-    } else if (flag == "--start") {
-      o.start = pose_of(cli::parse_triple(flag, value));
-    } else if (flag == "--controller") {
-      if (value != "dynamic" && value != "kinematic") {
-        cli::fail("--controller: expected dynamic or kinematic, got '" + value + "'");
-      }
-      o.dynamic = value == "dynamic";
-    } else if (flag == "--rate") {
-      o.rate = cli::parse_positive(flag, value);
-      if (o.rate < 1 || o.rate > 1000) cli::fail("--rate: must be within 1..1000 Hz, got " + value);
-    } else if (flag == "--max-wheel-torque") {
-      o.max_wheel_torque = cli::parse_positive(flag, value);
-    } else if (flag == "--noise-position") {
-      o.noise_position = cli::parse_non_negative(flag, value);
-    } else if (flag == "--noise-heading") {
-      o.noise_heading = cli::parse_non_negative(flag, value);
-    } else if (flag == "--seed") {
-      const double seed = cli::parse_non_negative(flag, value);
-      if (seed != std::floor(seed) || seed > 1e15) cli::fail("--seed: expected an integer");
-      o.seed = static_cast<unsigned long>(seed);
-    } else if (flag == "--eta-hysteresis") {
-      o.eta_hysteresis = cli::parse_non_negative(flag, value);
-    } else if (flag == "--duration") {
-      o.duration = cli::parse_positive(flag, value);
-    } else if (flag == "--progress") {
-      o.progress = cli::parse_positive(flag, value);
-    } else if (flag == "--csv") {
-      o.csv = value;
-    } else {
-      return false;
-    }
-    return true;
-  });
-  if (!o.goal) cli::fail("--goal x,y,theta is required");
+  CLI::App app(kDescription);
+  cli::setup(app, "diff_drive_robot", kFooter);
+  add_pose(app, "--goal", o.goal, "goal pose x,y,theta [m, m, rad]")
+      ->required()
+      ->type_name("X,Y,TH");
+  add_pose(app, "--start", o.start, "start pose, at rest (default: 0,0,0)")->type_name("X,Y,TH");
+  std::string controller = "dynamic";
+  app.add_option("--controller", controller, "dynamic | kinematic (velocity-tracked)")
+      ->check(CLI::IsMember({"dynamic", "kinematic"}))
+      ->capture_default_str();
+  app.add_option("--rate", o.rate, "control rate [Hz], 1..1000")
+      ->check(
+          cli::number([](double v) { return v >= 1 && v <= 1000; }, "must be within 1..1000 Hz"))
+      ->capture_default_str();
+  app.add_option("--max-wheel-torque", o.max_wheel_torque, "per-wheel torque bound [N m] > 0")
+      ->check(cli::positive())
+      ->capture_default_str();
+  app.add_option("--noise-position", o.noise_position, "std. dev. of measured x and y [m] >= 0")
+      ->check(cli::non_negative())
+      ->capture_default_str();
+  app.add_option("--noise-heading", o.noise_heading, "std. dev. of measured theta [rad] >= 0")
+      ->check(cli::non_negative())
+      ->capture_default_str();
+  app.add_option("--seed", o.seed, "noise seed")
+      ->check(cli::whole_number(0, 1e15))
+      ->type_name("N")
+      ->capture_default_str();
+  app.add_option("--eta-hysteresis", o.eta_hysteresis, "hysteresis on the eta switch >= 0")
+      ->check(cli::non_negative())
+      ->capture_default_str();
+  app.add_option("--duration", o.duration, "simulated time [s] > 0")
+      ->check(cli::positive())
+      ->capture_default_str();
+  app.add_option("--progress", o.progress, "progress line every S seconds > 0")
+      ->check(cli::positive())
+      ->capture_default_str();
+  app.add_option("--csv", o.csv, "one row per control update");
+  cli::parse(app, argc, argv);
+  o.dynamic = controller == "dynamic";
   return o;
 }
 
@@ -116,7 +112,7 @@ int run(const Options& o, const typename Controller::Params& params) {
   typename Controller::Params with_hysteresis = params;
   Controller::Spec::switched(with_hysteresis).eta_hysteresis = o.eta_hysteresis;
   uc::ControlLoop<Controller> loop(with_hysteresis);
-  loop.set_goal(*o.goal);
+  loop.set_goal(o.goal);
   uc::DifferentialDriveParamsd drive_params;
   drive_params.max_wheel_torque = o.max_wheel_torque;
   const uc::DifferentialDrived drive(drive_params);
@@ -130,7 +126,7 @@ int run(const Options& o, const typename Controller::Params& params) {
     csv.precision(10);
   }
 
-  std::mt19937_64 gen(o.seed);
+  std::mt19937_64 gen(static_cast<unsigned long>(o.seed));
   std::normal_distribution<double> unit(0.0, 1.0);
   uc::DynamicStated start;
   start << o.start, 0.0, 0.0;
@@ -144,8 +140,8 @@ int run(const Options& o, const typename Controller::Params& params) {
   std::optional<double> reached_at;
   uc::WheelTorquesd torques = uc::WheelTorquesd::Zero();  // of the latest update
 
-  std::printf("goal (%g, %g, %g), %s controller at %g Hz, wheel torque <= %g N m\n", (*o.goal)[0],
-              (*o.goal)[1], (*o.goal)[2], o.dynamic ? "dynamic" : "kinematic", o.rate,
+  std::printf("goal (%g, %g, %g), %s controller at %g Hz, wheel torque <= %g N m\n", (o.goal)[0],
+              (o.goal)[1], (o.goal)[2], o.dynamic ? "dynamic" : "kinematic", o.rate,
               o.max_wheel_torque);
   // The sensors: Gaussian noise on the measured pose.
   const auto measure = [&](double /*t*/, const uc::DynamicStated& state) {
@@ -167,7 +163,7 @@ int run(const Options& o, const typename Controller::Params& params) {
   const auto observe = [&](const auto& record) {
     const uc::DynamicStated& state = record.state;
     if (!reached_at && record.status == uc::LoopStatus::kGoalReached) reached_at = record.t;
-    const uc::Posed error = uc::to_goal_frame(uc::Posed(state.template head<3>()), *o.goal);
+    const uc::Posed error = uc::to_goal_frame(uc::Posed(state.template head<3>()), o.goal);
     if (record.t >= next_progress) {
       std::printf(
           "t = %6.2f s  distance %.3f m  heading error %+.3f rad  law %-11s  "
@@ -186,7 +182,7 @@ int run(const Options& o, const typename Controller::Params& params) {
   };
   const uc::DynamicStated state =
       uc::run_sampled(model, loop, start, options, measure, actuate, observe);
-  const uc::Posed error = uc::to_goal_frame(uc::Posed(state.head<3>()), *o.goal);
+  const uc::Posed error = uc::to_goal_frame(uc::Posed(state.head<3>()), o.goal);
   std::printf("\nsummary\n");
   if (reached_at) {
     std::printf("  goal reached      at t = %.2f s\n", *reached_at);
@@ -205,7 +201,6 @@ int run(const Options& o, const typename Controller::Params& params) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  cli::program() = "diff_drive_robot";
   const Options o = parse(argc, argv);
   try {
     if (o.dynamic) return run<uc::DynamicControllerd>(o, {});

@@ -52,87 +52,79 @@ struct Options {
   std::vector<double> sweep;
 };
 
-constexpr const char* kUsage = R"(usage: parallel_parking [options]
+constexpr const char* kDescription =
+    R"(Runs the parallel-parking experiment of DeVon & Bretl (IROS 2007), Section IV, on the dynamic
+unicycle model with Table 1's parameters, and prints a summary per controller.)";
 
-Runs the parallel-parking experiment of DeVon & Bretl (IROS 2007), Section IV, on the dynamic
-unicycle model with Table 1's parameters, and prints a summary per controller.
-
-options:
-  --controller C     kinematic | constrained | dynamic | all            (default: all)
-  --eta-bar E        switching threshold eta_bar > 0                    (default: 3)
-  --dt S             RK4 step [s] > 0                                   (default: 0.001)
-  --duration S       simulated time [s] > 0                             (default: 30)
-  --start x,y,theta  initial pose [m, m, rad], at rest                  (default: 0,2,0)
-  --force-limit N    |F| bound of the constrained run [N] > 0           (default: 50)
-  --torque-limit NM  |N| bound of the constrained run [N m] > 0         (default: 50)
-  --tracking T       unscaled: F = 200 (v_ref - v), N = 200 (w_ref - w)  (default)
-                     scaled:   F = 200 m (v_ref - v), N = 200 I (w_ref - w)
-  --settle-band B    settling band as a fraction of the initial distance (default: 0.02)
-  --control-period T sample the controller every T s and hold its command (zero-order
-                     hold) while RK4 integrates the model at --dt (default: continuous)
-  --csv FILE         write one row per step and controller to FILE
-  --sweep E1,E2,...  instead of one run, tabulate every controller for each eta_bar
-  --help             print this help
-
+constexpr const char* kFooter =
+    R"(--tracking: unscaled is F = 200 (v_ref - v), N = 200 (w_ref - w); scaled is
+F = 200 m (v_ref - v), N = 200 I (w_ref - w).
 Settling time: the last time the distance to the goal exceeds the settling band (2 % of the
-initial distance by default); "never" if the run ends outside the band.
-)";
-
-using cli::fail;
-using cli::parse_list;
-using cli::parse_number;
-using cli::parse_positive;
+initial distance by default); "never" if the run ends outside the band.)";
 
 Options parse(int argc, char** argv) {
   Options options;
-  cli::parse_flags(argc, argv, 1, kUsage, [&](const std::string& flag, const std::string& value) {
-    if (flag == "--controller") {
-      if (value == "kinematic") {
-        options.kinds = {Kind::kKinematic};
-      } else if (value == "constrained") {
-        options.kinds = {Kind::kConstrained};
-      } else if (value == "dynamic") {
-        options.kinds = {Kind::kDynamic};
-      } else if (value != "all") {
-        fail("--controller: expected kinematic, constrained, dynamic or all, got '" + value + "'");
-      }
-    } else if (flag == "--eta-bar") {
-      options.eta_bar = parse_positive(flag, value);
-    } else if (flag == "--dt") {
-      options.dt = parse_positive(flag, value);
-    } else if (flag == "--duration") {
-      options.duration = parse_positive(flag, value);
-    } else if (flag == "--start") {
-      const std::vector<double> pose = cli::parse_triple(flag, value);
-      options.start = uc::Posed(pose[0], pose[1], pose[2]);
-    } else if (flag == "--force-limit") {
-      options.limits.max_force = parse_positive(flag, value);
-    } else if (flag == "--torque-limit") {
-      options.limits.max_torque = parse_positive(flag, value);
-    } else if (flag == "--tracking") {
-      if (value != "scaled" && value != "unscaled") {
-        fail("--tracking: expected scaled or unscaled, got '" + value + "'");
-      }
-      options.scaled_tracking = value == "scaled";
-    } else if (flag == "--control-period") {
-      options.control_period = parse_positive(flag, value);
-    } else if (flag == "--settle-band") {
-      options.settle_band = parse_positive(flag, value);
-    } else if (flag == "--csv") {
-      options.csv = value;
-    } else if (flag == "--sweep") {
-      options.sweep = parse_list(flag, value);
-      for (double e : options.sweep) {
-        if (!(e > 0)) fail("--sweep: every eta_bar must be > 0");
-      }
-    } else {
-      return false;
-    }
-    return true;
-  });
-  if (options.duration < options.dt) fail("--duration must be at least --dt");
+  CLI::App app(kDescription);
+  cli::setup(app, "parallel_parking", kFooter);
+  std::string controller = "all";
+  app.add_option("--controller", controller, "kinematic | constrained | dynamic | all")
+      ->check(CLI::IsMember({"kinematic", "constrained", "dynamic", "all"}))
+      ->capture_default_str();
+  app.add_option("--eta-bar", options.eta_bar, "switching threshold eta_bar > 0")
+      ->check(cli::positive())
+      ->capture_default_str();
+  app.add_option("--dt", options.dt, "RK4 step [s] > 0")
+      ->check(cli::positive())
+      ->capture_default_str();
+  app.add_option("--duration", options.duration, "simulated time [s] > 0")
+      ->check(cli::positive())
+      ->capture_default_str();
+  app.add_option_function<std::string>(
+         "--start",
+         [&options](const std::string& text) {
+           const std::vector<double> v = cli::parse_list("--start", text, 3);
+           options.start = uc::Posed(v[0], v[1], v[2]);
+         },
+         "initial pose x,y,theta [m, m, rad], at rest (default: 0,2,0)")
+      ->type_name("X,Y,TH");
+  app.add_option("--force-limit", options.limits.max_force,
+                 "|F| bound of the constrained run [N] > 0")
+      ->check(cli::positive())
+      ->capture_default_str();
+  app.add_option("--torque-limit", options.limits.max_torque,
+                 "|N| bound of the constrained run [N m] > 0")
+      ->check(cli::positive())
+      ->capture_default_str();
+  std::string tracking = "unscaled";
+  app.add_option("--tracking", tracking, "velocity-tracking gains: unscaled | scaled (see below)")
+      ->check(CLI::IsMember({"unscaled", "scaled"}))
+      ->capture_default_str();
+  app.add_option("--settle-band", options.settle_band,
+                 "settling band as a fraction of the initial distance")
+      ->check(cli::positive())
+      ->capture_default_str();
+  app.add_option("--control-period", options.control_period,
+                 "hold each command T s (zero-order hold) (default: continuous)")
+      ->check(cli::positive());
+  app.add_option("--csv", options.csv, "write one row per step and controller to FILE");
+  app.add_option_function<std::string>(
+         "--sweep",
+         [&options](const std::string& text) {
+           options.sweep = cli::parse_list("--sweep", text);
+           for (double e : options.sweep) {
+             if (!(e > 0)) throw CLI::ValidationError("--sweep", "every eta_bar must be > 0");
+           }
+         },
+         "instead of one run, tabulate every controller for each eta_bar")
+      ->type_name("E1,E2,...");
+  cli::parse(app, argc, argv);
+  if (controller == "kinematic") options.kinds = {Kind::kKinematic};
+  if (controller == "constrained") options.kinds = {Kind::kConstrained};
+  if (controller == "dynamic") options.kinds = {Kind::kDynamic};
+  options.scaled_tracking = tracking == "scaled";
+  if (options.duration < options.dt) cli::fail("--duration must be at least --dt");
   if (options.control_period > 0 && options.control_period < options.dt) {
-    fail("--control-period must be at least --dt");
+    cli::fail("--control-period must be at least --dt");
   }
   return options;
 }
@@ -219,25 +211,24 @@ std::string format_settling(const std::optional<double>& t) {
 
 void write_csv(const std::string& path, const std::vector<std::pair<Kind, Run>>& runs) {
   std::ofstream out(path);
-  if (!out) fail("--csv: cannot open '" + path + "' for writing");
+  if (!out) cli::fail("--csv: cannot open '" + path + "' for writing");
   out << "controller,t,x,y,theta,v,omega,F,N,mode,x1,x2,x3,eta\n";
   out.precision(10);
   for (const auto& [kind, run] : runs) {
     for (const auto& s : run.samples) {
       const uc::DoubleIntegratorStated rho = uc::to_double_integrator(s.state);
       out << name(kind) << ',' << s.t << ',' << s.state[0] << ',' << s.state[1] << ',' << s.state[2]
-          << ',' << s.state[3] << ',' << s.state[4] << ',' << s.command[0] << ',' << s.command[1] << ','
-          << static_cast<int>(s.law) << ',' << rho[0] << ',' << rho[1] << ',' << rho[2] << ','
-          << uc::singularity_measure(rho) << '\n';
+          << ',' << s.state[3] << ',' << s.state[4] << ',' << s.command[0] << ',' << s.command[1]
+          << ',' << static_cast<int>(s.law) << ',' << rho[0] << ',' << rho[1] << ',' << rho[2]
+          << ',' << uc::singularity_measure(rho) << '\n';
     }
   }
-  if (!out) fail("--csv: writing '" + path + "' failed");
+  if (!out) cli::fail("--csv: writing '" + path + "' failed");
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  cli::program() = "parallel_parking";
   const Options options = parse(argc, argv);
   try {
     options.limits.validate();
@@ -281,7 +272,7 @@ int main(int argc, char** argv) {
       std::printf("\nwrote %s\n", options.csv.c_str());
     }
   } catch (const uc::InvalidParameter& e) {
-    fail(e.what());
+    cli::fail(e.what());
   }
   return 0;
 }

@@ -50,14 +50,14 @@ const char* name(Scenario s) {
   return "?";
 }
 
-constexpr const char* kUsage = R"(usage: robustness [options]
-
-Parks the dynamic unicycle (Table 1: m = 10 kg, I = 15 kg m^2) from random start poses, at rest,
+constexpr const char* kDescription =
+    R"(Parks the dynamic unicycle (Table 1: m = 10 kg, I = 15 kg m^2) from random start poses, at rest,
 up to 10 m from the goal (uniform over the disc) with any heading, using the velocity-tracked
 kinematic controller and the dynamic controller (Table 1 gains, eta_bar = 3), and tabulates per
-scenario the share of runs that reach the goal, final errors and switch counts.
+scenario the share of runs that reach the goal, final errors and switch counts.)";
 
-Base set-up: control at 100 Hz with a zero-order hold, physics by RK4 at 1 ms. Scenarios:
+constexpr const char* kFooter =
+    R"(Base set-up: control at 100 Hz with a zero-order hold, physics by RK4 at 1 ms. Scenarios:
   nominal             exact model, exact measurement
   mass-inertia-30pc   the plant's m and I each off by a uniform factor in [0.7, 1.3]
   noise-1cm-1deg      Gaussian measurement noise, sigma 1 cm on x and y, 1 degree on theta
@@ -66,20 +66,7 @@ Base set-up: control at 100 Hz with a zero-order hold, physics by RK4 at 1 ms. S
   saturation-20       |F| <= 20 N and |N| <= 20 N m, clamped
 
 A run reaches the goal if its true pose is within 1 cm and 1 degree of it from some time on to
-the end of the run. Chatter: law switches while the true distance to the goal is below 5 cm.
-
-options:
-  --samples N        start poses per scenario and controller   (default: 1000)
-  --seed S           seed of the start poses and the noise      (default: 1)
-  --duration T       simulated time per run [s] > 0             (default: 60)
-  --scenario NAME    one of the above, or all                   (default: all)
-  --controller C     kinematic | dynamic | all                  (default: all)
-  --threads K        worker threads >= 1                        (default: all cores)
-  --eta-hysteresis H hysteresis on the eta switch >= 0           (default: 0, the paper's)
-  --require-reached P exit with status 1 if any row reaches the goal in under P %
-  --csv FILE         one row per run
-  --help             print this help
-)";
+the end of the run. Chatter: law switches while the true distance to the goal is below 5 cm.)";
 
 struct Options {
   long samples = 1000;
@@ -93,53 +80,56 @@ struct Options {
   std::string csv;
 };
 
-long parse_count(const std::string& flag, const std::string& value, double max) {
-  const double v = cli::parse_positive(flag, value);
-  if (v != std::floor(v) || v > max)
-    cli::fail(flag + ": expected a whole number up to " + std::to_string(static_cast<long>(max)));
-  return static_cast<long>(v);
-}
-
 Options parse(int argc, char** argv) {
   Options o;
-  cli::parse_flags(argc, argv, 1, kUsage, [&](const std::string& flag, const std::string& value) {
-    if (flag == "--samples") {
-      o.samples = parse_count(flag, value, 1e9);
-    } else if (flag == "--seed") {
-      const double s = cli::parse_non_negative(flag, value);
-      if (s != std::floor(s) || s > 1e15) cli::fail("--seed: expected a whole number");
-      o.seed = static_cast<unsigned long>(s);
-    } else if (flag == "--duration") {
-      o.duration = cli::parse_positive(flag, value);
-    } else if (flag == "--threads") {
-      o.threads = static_cast<unsigned>(parse_count(flag, value, 1024));
-    } else if (flag == "--scenario") {
-      if (value != "all") {
-        o.scenarios.clear();
-        for (Scenario s : kAllScenarios) {
-          if (value == name(s)) o.scenarios.push_back(s);
-        }
-        if (o.scenarios.empty()) cli::fail("--scenario: unknown scenario '" + value + "'");
-      }
-    } else if (flag == "--controller") {
-      if (value == "kinematic") {
-        o.dynamic = {false};
-      } else if (value == "dynamic") {
-        o.dynamic = {true};
-      } else if (value != "all") {
-        cli::fail("--controller: expected kinematic, dynamic or all, got '" + value + "'");
-      }
-    } else if (flag == "--eta-hysteresis") {
-      o.eta_hysteresis = cli::parse_non_negative(flag, value);
-    } else if (flag == "--require-reached") {
-      o.require_reached = cli::parse_non_negative(flag, value);
-    } else if (flag == "--csv") {
-      o.csv = value;
-    } else {
-      return false;
+  CLI::App app(kDescription);
+  cli::setup(app, "robustness", kFooter);
+  double samples = 1000, seed = 1, threads = o.threads;
+  app.add_option("--samples", samples, "start poses per scenario and controller")
+      ->check(cli::whole_number(1, 1e9))
+      ->type_name("N")
+      ->capture_default_str();
+  app.add_option("--seed", seed, "seed of the start poses and the noise")
+      ->check(cli::whole_number(0, 1e15))
+      ->type_name("N")
+      ->capture_default_str();
+  app.add_option("--duration", o.duration, "simulated time per run [s] > 0")
+      ->check(cli::positive())
+      ->capture_default_str();
+  std::vector<std::string> names = {"all"};
+  for (Scenario s : kAllScenarios) names.emplace_back(name(s));
+  std::string scenario = "all";
+  app.add_option("--scenario", scenario, "one of the scenarios below, or all")
+      ->check(CLI::IsMember(names))
+      ->capture_default_str();
+  std::string controller = "all";
+  app.add_option("--controller", controller, "kinematic | dynamic | all")
+      ->check(CLI::IsMember({"kinematic", "dynamic", "all"}))
+      ->capture_default_str();
+  app.add_option("--threads", threads, "worker threads (default: all cores)")
+      ->check(cli::whole_number(1, 1024))
+      ->type_name("N");
+  app.add_option("--eta-hysteresis", o.eta_hysteresis,
+                 "hysteresis on the eta switch >= 0 (0: the paper's)")
+      ->check(cli::non_negative())
+      ->capture_default_str();
+  app.add_option("--require-reached", o.require_reached,
+                 "exit with status 1 if any row reaches the goal in under P %")
+      ->check(cli::non_negative())
+      ->type_name("P");
+  app.add_option("--csv", o.csv, "one row per run");
+  cli::parse(app, argc, argv);
+  o.samples = static_cast<long>(samples);
+  o.seed = static_cast<unsigned long>(seed);
+  o.threads = static_cast<unsigned>(threads);
+  if (scenario != "all") {
+    o.scenarios.clear();
+    for (Scenario s : kAllScenarios) {
+      if (scenario == name(s)) o.scenarios.push_back(s);
     }
-    return true;
-  });
+  }
+  if (controller == "kinematic") o.dynamic = {false};
+  if (controller == "dynamic") o.dynamic = {true};
   return o;
 }
 
@@ -249,7 +239,6 @@ double percentile(std::vector<double> v, double p) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  cli::program() = "robustness";
   const Options o = parse(argc, argv);
   std::ofstream csv;
   if (!o.csv.empty()) {

@@ -34,32 +34,17 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr const char* kHeader =
     "index,x0,y0,theta0,reached,settling_time,switches,final_distance,final_heading";
 
-constexpr const char* kUsage = R"(usage: sweep run [options]
-       sweep merge OUTPUT INPUT...
+constexpr const char* kDescription =
+    R"(Parks the dynamic unicycle (Table 1) at the origin from many start poses, at rest.
+  sweep run     simulates each start pose for --duration seconds (continuous control, RK4 at
+                1 ms) and writes one CSV row per pose. Start pose k is a function of k and the
+                flags only, so shards agree on it.
+  sweep merge OUTPUT INPUT...  joins shard outputs into one CSV sorted by index, and fails if
+                an index is missing or appears twice.)";
 
-sweep run simulates the dynamic unicycle (Table 1) parking at the origin from each start pose,
-at rest, for --duration seconds (continuous control, RK4 at 1 ms), and writes one CSV row per
-start pose. Start pose k is a function of k and the flags only, so shards agree on it.
-
-options of run:
-  --grid NX,NY,NTH   NX x NY positions on [-R, R]^2 times NTH headings on [-pi, pi)
-                     (default: 41,41,1, heading 0)
-  --random N         N poses uniform on [-R, R]^2 with any heading, seeded
-  --range R          half-width of the square of start positions [m] > 0    (default: 5)
-  --seed S           seed of --random                                     (default: 1)
-  --controller C     dynamic | kinematic (velocity-tracked)               (default: dynamic)
-  --duration T       simulated time per run [s] > 0                       (default: 60)
-  --threads K        worker threads >= 1                                  (default: all cores)
-  --shard i/n        run only poses k with k mod n = i (0 <= i < n)       (default: 0/1)
-  --output FILE      CSV output (default: standard output)
-  --progress P       auto (on a terminal) | on | off                      (default: auto)
-
-A run counts as reached when its pose is within 1 cm and 1 degree of the goal from some time on
-to the end; settling_time is that time (-1 if not reached).
-
-sweep merge OUTPUT INPUT... joins shard outputs into one CSV sorted by index, and fails if an
-index is missing or appears twice.
-)";
+constexpr const char* kRunFooter =
+    R"(A run counts as reached when its pose is within 1 cm and 1 degree of the goal from some time on
+to the end; settling_time is that time (-1 if not reached).)";
 
 struct RunOptions {
   long nx = 41, ny = 41, nth = 1;
@@ -75,64 +60,67 @@ struct RunOptions {
   long total() const { return random > 0 ? random : nx * ny * nth; }
 };
 
-long parse_whole(const std::string& flag, const std::string& text, double min, double max) {
-  const double v = cli::parse_number(flag, text);
-  if (v != std::floor(v) || v < min || v > max) {
-    cli::fail(flag + ": expected a whole number in [" + std::to_string(static_cast<long>(min)) +
-              ", " + std::to_string(static_cast<long>(max)) + "], got '" + text + "'");
-  }
-  return static_cast<long>(v);
-}
-
-RunOptions parse_run(int argc, char** argv) {
-  RunOptions o;
-  cli::parse_flags(argc, argv, 2, kUsage, [&](const std::string& flag, const std::string& value) {
-    if (flag == "--grid") {
-      const std::vector<double> g = cli::parse_triple(flag, value);
-      for (double v : g) {
-        if (v != std::floor(v) || v < 1 || v > 100000)
-          cli::fail("--grid: expected whole numbers >= 1");
-      }
-      o.nx = static_cast<long>(g[0]);
-      o.ny = static_cast<long>(g[1]);
-      o.nth = static_cast<long>(g[2]);
-      o.random = 0;
-    } else if (flag == "--random") {
-      o.random = parse_whole(flag, value, 1, 1e10);
-    } else if (flag == "--range") {
-      o.range = cli::parse_positive(flag, value);
-    } else if (flag == "--seed") {
-      o.seed = static_cast<unsigned long>(parse_whole(flag, value, 0, 1e15));
-    } else if (flag == "--controller") {
-      if (value != "dynamic" && value != "kinematic") {
-        cli::fail("--controller: expected dynamic or kinematic, got '" + value + "'");
-      }
-      o.dynamic = value == "dynamic";
-    } else if (flag == "--duration") {
-      o.duration = cli::parse_positive(flag, value);
-    } else if (flag == "--threads") {
-      o.threads = static_cast<unsigned>(parse_whole(flag, value, 1, 1024));
-    } else if (flag == "--shard") {
-      const std::size_t slash = value.find('/');
-      if (slash == std::string::npos) cli::fail("--shard: expected i/n, got '" + value + "'");
-      o.shards = parse_whole(flag, value.substr(slash + 1), 1, 1e9);
-      o.shard = parse_whole(flag, value.substr(0, slash), 0, static_cast<double>(o.shards - 1));
-    } else if (flag == "--output") {
-      o.output = value;
-    } else if (flag == "--progress") {
-      if (value == "auto") {
-        o.progress = -1;
-      } else if (value == "on" || value == "off") {
-        o.progress = value == "on" ? 1 : 0;
-      } else {
-        cli::fail("--progress: expected auto, on or off, got '" + value + "'");
-      }
-    } else {
-      return false;
-    }
-    return true;
-  });
-  return o;
+void add_run_options(CLI::App& run, RunOptions& o) {
+  run.add_option_function<std::string>(
+         "--grid",
+         [&o](const std::string& text) {
+           const std::vector<double> g = cli::parse_list("--grid", text, 3);
+           o.nx = cli::whole("--grid", g[0], 1, 100000);
+           o.ny = cli::whole("--grid", g[1], 1, 100000);
+           o.nth = cli::whole("--grid", g[2], 1, 100000);
+           o.random = 0;
+         },
+         "NX x NY positions on [-R, R]^2 times NTH headings on [-pi, pi) (default: 41,41,1, "
+         "heading 0)")
+      ->type_name("NX,NY,NTH");
+  run.add_option_function<double>(
+         "--random", [&o](double n) { o.random = static_cast<long>(n); },
+         "N poses uniform on [-R, R]^2 with any heading, seeded")
+      ->check(cli::whole_number(1, 1e10))
+      ->type_name("N");
+  run.add_option("--range", o.range, "half-width of the square of start positions [m] > 0")
+      ->check(cli::positive())
+      ->capture_default_str();
+  run.add_option_function<double>(
+         "--seed", [&o](double seed) { o.seed = static_cast<unsigned long>(seed); },
+         "seed of --random (default: 1)")
+      ->check(cli::whole_number(0, 1e15))
+      ->type_name("N");
+  run.add_option_function<std::string>(
+         "--controller", [&o](const std::string& c) { o.dynamic = c == "dynamic"; },
+         "dynamic | kinematic (velocity-tracked) (default: dynamic)")
+      ->check(CLI::IsMember({"dynamic", "kinematic"}));
+  run.add_option("--duration", o.duration, "simulated time per run [s] > 0")
+      ->check(cli::positive())
+      ->capture_default_str();
+  run.add_option_function<double>(
+         "--threads", [&o](double k) { o.threads = static_cast<unsigned>(k); },
+         "worker threads (default: all cores)")
+      ->check(cli::whole_number(1, 1024))
+      ->type_name("K");
+  run.add_option_function<std::string>(
+         "--shard",
+         [&o](const std::string& text) {
+           const std::size_t slash = text.find('/');
+           if (slash == std::string::npos) {
+             throw CLI::ValidationError("--shard", "expected i/n, got '" + text + "'");
+           }
+           o.shards =
+               cli::whole("--shard", cli::parse_number("--shard", text.substr(slash + 1)), 1, 1e9);
+           o.shard = cli::whole("--shard", cli::parse_number("--shard", text.substr(0, slash)), 0,
+                                static_cast<double>(o.shards - 1));
+         },
+         "run only poses k with k mod n = i (0 <= i < n) (default: 0/1)")
+      ->type_name("I/N");
+  run.add_option("--output", o.output, "CSV output (default: standard output)");
+  run.add_option_function<std::string>(
+         "--progress",
+         [&o](const std::string& p) { o.progress = p == "auto" ? -1
+                                                   : p == "on" ? 1
+                                                               : 0; },
+         "auto (on a terminal) | on | off (default: auto)")
+      ->check(CLI::IsMember({"auto", "on", "off"}));
+  run.footer(kRunFooter);
 }
 
 uc::Posed start_pose(const RunOptions& o, long k) {
@@ -274,15 +262,14 @@ int run(const RunOptions& o) {
   return 0;
 }
 
-int merge(int argc, char** argv) {
-  if (argc < 4) cli::fail("merge: expected OUTPUT INPUT...");
+int merge(const std::string& output, const std::vector<std::string>& inputs) {
   std::vector<std::pair<long, std::string>> rows;
-  for (int i = 3; i < argc; ++i) {
-    std::ifstream in(argv[i]);
-    if (!in) cli::fail(std::string("merge: cannot read '") + argv[i] + "'");
+  for (const std::string& input : inputs) {
+    std::ifstream in(input);
+    if (!in) cli::fail("merge: cannot read '" + input + "'");
     std::string line;
     if (!std::getline(in, line) || line != kHeader) {
-      cli::fail(std::string("merge: '") + argv[i] + "' is not a sweep output (header differs)");
+      cli::fail(std::string("merge: '") + input + "' is not a sweep output (header differs)");
     }
     while (std::getline(in, line)) {
       if (line.empty()) continue;
@@ -295,7 +282,7 @@ int merge(int argc, char** argv) {
         used = 0;
       }
       if (used == 0 || used != index.size() || k < 0) {
-        cli::fail("merge: bad index '" + index + "' in " + argv[i]);
+        cli::fail("merge: bad index '" + index + "' in " + input);
       }
       rows.emplace_back(k, line);
     }
@@ -307,29 +294,34 @@ int merge(int argc, char** argv) {
                 (rows[i].first < static_cast<long>(i) ? " appears twice" : " is missing"));
     }
   }
-  std::ofstream out(argv[2]);
-  if (!out) cli::fail(std::string("merge: cannot write '") + argv[2] + "'");
+  std::ofstream out(output);
+  if (!out) cli::fail(std::string("merge: cannot write '") + output + "'");
   out << kHeader << '\n';
   for (const auto& r : rows) out << r.second << '\n';
-  std::fprintf(stderr, "merged %zu rows from %d files into %s\n", rows.size(), argc - 3, argv[2]);
+  std::fprintf(stderr, "merged %zu rows from %zu files into %s\n", rows.size(), inputs.size(),
+               output.c_str());
   return 0;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  cli::program() = "sweep";
-  if (argc >= 2 && (std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h")) {
-    std::cout << kUsage;
-    return 0;
-  }
-  if (argc < 2) cli::fail("expected a command: run or merge");
-  const std::string command = argv[1];
+  CLI::App app(kDescription);
+  cli::setup(app, "sweep");
+  app.require_subcommand(1);
+  RunOptions run_options;
+  CLI::App* run_command = app.add_subcommand("run", "simulate every start pose, one CSV row each");
+  add_run_options(*run_command, run_options);
+  std::string output;
+  std::vector<std::string> inputs;
+  CLI::App* merge_command = app.add_subcommand("merge", "join shard outputs into one CSV");
+  merge_command->add_option("OUTPUT", output, "merged CSV")->required();
+  merge_command->add_option("INPUT", inputs, "shard outputs")->required();
+  cli::parse(app, argc, argv);
   try {
-    if (command == "run") return run(parse_run(argc, argv));
-    if (command == "merge") return merge(argc, argv);
+    if (run_command->parsed()) return run(run_options);
+    return merge(output, inputs);
   } catch (const std::exception& e) {  // e.g. a malformed row given to merge
-    cli::fail(command + ": " + e.what());
+    cli::fail(std::string(run_command->parsed() ? "run" : "merge") + ": " + e.what());
   }
-  cli::fail("unknown command '" + command + "' (expected run or merge)");
 }

@@ -162,10 +162,23 @@ if(UNICYCLE_CONTROL_BUILD_EXAMPLES)
     PASS_REGULAR_EXPRESSION "goal reached      at t = [0-9.]+ s")
   add_test(NAME diff_drive_robot_rejects_bad_rate COMMAND diff_drive_robot --goal 1,1,0 --rate 0)
   set_tests_properties(diff_drive_robot_rejects_bad_rate PROPERTIES
-    PASS_REGULAR_EXPRESSION "diff_drive_robot: --rate: must be > 0")
+    PASS_REGULAR_EXPRESSION "diff_drive_robot: --rate: must be within 1..1000 Hz, got 0")
   add_test(NAME diff_drive_robot_requires_goal COMMAND diff_drive_robot --rate 50)
   set_tests_properties(diff_drive_robot_requires_goal PROPERTIES
-    PASS_REGULAR_EXPRESSION "diff_drive_robot: --goal x,y,theta is required")
+    PASS_REGULAR_EXPRESSION "diff_drive_robot: --goal is required")
+endif()
+
+# Every example has --version, and takes --flag=value as well as --flag value (CLI11).
+if(UNICYCLE_CONTROL_BUILD_EXAMPLES)
+  foreach(example parallel_parking diff_drive_robot robustness sweep)
+    add_test(NAME ${example}_version COMMAND ${example} --version)
+    set_tests_properties(${example}_version PROPERTIES
+      PASS_REGULAR_EXPRESSION "^${example} \\(unicycle_control ${PROJECT_VERSION}\\)")
+  endforeach()
+  add_test(NAME diff_drive_robot_flag_equals_value
+    COMMAND diff_drive_robot --goal=1,1,0 --rate=50 --duration=30 --controller=dynamic)
+  set_tests_properties(diff_drive_robot_flag_equals_value PROPERTIES
+    PASS_REGULAR_EXPRESSION "goal reached      at t = [0-9.]+ s")
 endif()
 
 # The robustness study's nominal property: on 1000 seeded start poses each controller reaches the
