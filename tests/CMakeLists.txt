@@ -181,14 +181,15 @@ if(UNICYCLE_CONTROL_BUILD_EXAMPLES)
     PASS_REGULAR_EXPRESSION "goal reached      at t = [0-9.]+ s")
 endif()
 
-# The robustness study's nominal property: on 1000 seeded start poses each controller reaches the
-# goal in at least 97 % of the runs (--require-reached exits 1 below that), whatever README says.
-if(UNICYCLE_CONTROL_BUILD_EXAMPLES)
+# The robustness study's nominal scenario as a property (tests/check_robustness.py): on 1000
+# seeded starts per seed each controller reaches the goal in at least 97 % of the runs, and every
+# miss started in the switching set D_eta_bar (its eta computed by the script from the start pose).
+if(UNICYCLE_CONTROL_BUILD_EXAMPLES AND Python3_FOUND)
   add_test(NAME robustness_nominal
-    COMMAND robustness --scenario nominal --samples 1000 --seed 1 --require-reached 97)
+    COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_robustness.py
+      $<TARGET_FILE:robustness> ${CMAKE_CURRENT_BINARY_DIR}/robustness 1 2)
   set_tests_properties(robustness_nominal PROPERTIES
-    PASS_REGULAR_EXPRESSION "nominal +kinematic +[0-9.]+%.*nominal +dynamic +[0-9.]+%"
-    FAIL_REGULAR_EXPRESSION "FAILED")
+    PASS_REGULAR_EXPRESSION "all robustness checks passed")
 endif()
 
 # Every citation of docs/derivations.md resolves; every header README names exists.
