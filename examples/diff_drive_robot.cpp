@@ -201,11 +201,11 @@ int run(const Options& o, const typename Controller::Params& params) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const Options o = parse(argc, argv);
   try {
+    const Options o = parse(argc, argv);
     if (o.dynamic) return run<uc::DynamicControllerd>(o, {});
     return run<uc::TrackedKinematicControllerd>(o, {});
-  } catch (const uc::InvalidParameter& e) {
+  } catch (const std::exception& e) {  // InvalidParameter from the library, or out of memory
     cli::fail(e.what());
   }
 }

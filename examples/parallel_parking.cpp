@@ -229,8 +229,8 @@ void write_csv(const std::string& path, const std::vector<std::pair<Kind, Run>>&
 }  // namespace
 
 int main(int argc, char** argv) {
-  const Options options = parse(argc, argv);
   try {
+    const Options options = parse(argc, argv);
     options.limits.validate();
     if (!options.sweep.empty()) {
       std::printf("%-8s %-12s %8s %-28s %9s %9s %9s %10s\n", "eta_bar", "controller", "switches",
@@ -271,8 +271,8 @@ int main(int argc, char** argv) {
       write_csv(options.csv, runs);
       std::printf("\nwrote %s\n", options.csv.c_str());
     }
-  } catch (const uc::InvalidParameter& e) {
+    return 0;
+  } catch (const std::exception& e) {  // InvalidParameter from the library, or out of memory
     cli::fail(e.what());
   }
-  return 0;
 }

@@ -238,8 +238,7 @@ double percentile(std::vector<double> v, double p) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  const Options o = parse(argc, argv);
+int study(const Options& o) {
   std::ofstream csv;
   if (!o.csv.empty()) {
     csv.open(o.csv);
@@ -295,4 +294,12 @@ int main(int argc, char** argv) {
     return 1;
   }
   return 0;
+}
+
+int main(int argc, char** argv) {
+  try {
+    return study(parse(argc, argv));
+  } catch (const std::exception& e) {  // InvalidParameter from the library, or out of memory
+    cli::fail(e.what());
+  }
 }

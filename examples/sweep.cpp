@@ -282,7 +282,9 @@ int merge(const std::string& output, const std::vector<std::string>& inputs) {
         used = 0;
       }
       if (used == 0 || used != index.size() || k < 0) {
-        cli::fail("merge: bad index '" + index + "' in " + input);
+        std::string message = "merge: bad index '";
+        message.append(index).append("' in '").append(input).append("'");
+        cli::fail(message);
       }
       rows.emplace_back(k, line);
     }
@@ -306,22 +308,25 @@ int merge(const std::string& output, const std::vector<std::string>& inputs) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app(kDescription);
-  cli::setup(app, "sweep");
-  app.require_subcommand(1);
-  RunOptions run_options;
-  CLI::App* run_command = app.add_subcommand("run", "simulate every start pose, one CSV row each");
-  add_run_options(*run_command, run_options);
-  std::string output;
-  std::vector<std::string> inputs;
-  CLI::App* merge_command = app.add_subcommand("merge", "join shard outputs into one CSV");
-  merge_command->add_option("OUTPUT", output, "merged CSV")->required();
-  merge_command->add_option("INPUT", inputs, "shard outputs")->required();
-  cli::parse(app, argc, argv);
+  std::string command = "sweep";
   try {
+    CLI::App app(kDescription);
+    cli::setup(app, "sweep");
+    app.require_subcommand(1);
+    RunOptions run_options;
+    CLI::App* run_command =
+        app.add_subcommand("run", "simulate every start pose, one CSV row each");
+    add_run_options(*run_command, run_options);
+    std::string output;
+    std::vector<std::string> inputs;
+    CLI::App* merge_command = app.add_subcommand("merge", "join shard outputs into one CSV");
+    merge_command->add_option("OUTPUT", output, "merged CSV")->required();
+    merge_command->add_option("INPUT", inputs, "shard outputs")->required();
+    cli::parse(app, argc, argv);
+    command = run_command->parsed() ? "run" : "merge";
     if (run_command->parsed()) return run(run_options);
     return merge(output, inputs);
   } catch (const std::exception& e) {  // e.g. a malformed row given to merge
-    cli::fail(std::string(run_command->parsed() ? "run" : "merge") + ": " + e.what());
+    cli::fail(command + ": " + e.what());
   }
 }

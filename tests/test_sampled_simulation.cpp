@@ -144,7 +144,7 @@ TEST_CASE("a delaying actuator applies each command one period late", "[sampled]
   ControlLoop<DynamicControllerd> loop;
   Wrenchd pending = Wrenchd::Zero();
   const auto delay = [&pending](double, const DynamicStated&, const Wrenchd& command) {
-    const Wrenchd out = pending;
+    Wrenchd out = pending;
     pending = command;
     return out;
   };

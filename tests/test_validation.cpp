@@ -269,7 +269,8 @@ TEST_CASE("Table 1 is accepted and its violated sufficient conditions reported",
   CHECK_NOTHROW(DynamicControllerd(dyn));
   // Kinematic: k2 = 0.9 > k1 = 0.6 holds.
   CHECK(violated_conditions(kin).empty());
-  // Dynamic: k2^2/4 = 0.140625 < k1 = k3 = 0.25 and ks2^2/4 = 0.04 < ks1 = 0.3 (docs/derivations.md, note 2).
+  // Dynamic: k2^2/4 = 0.140625 < k1 = k3 = 0.25 and ks2^2/4 = 0.04 < ks1 = 0.3
+  // (docs/derivations.md, note 2).
   const std::vector<SufficientCondition> expected = {
       SufficientCondition::kDynamicK1BelowQuarterK2Sq,
       SufficientCondition::kDynamicK3BelowQuarterK2Sq,

@@ -30,9 +30,9 @@ struct KinematicControllerParams
 
 /// @brief The kinematic unicycle (1a) seen by a switched controller: x from (3), laws (6)/(7),
 /// (v, ω) from the inverse input transform of (4).
-template <typename Scalar_>
+template <typename ScalarType>
 struct KinematicControllerSpec {
-  using Scalar = Scalar_;
+  using Scalar = ScalarType;
   using State = Pose<Scalar>;
   using Input = Velocity<Scalar>;
   using Params = KinematicControllerParams<Scalar>;

@@ -94,6 +94,8 @@ typename Model::State run_sampled(
   for (long k = 0; k < updates; ++k) {
     const Scalar t = Scalar(k) * options.control_period;
     const auto out = loop.update(t, measure(t, state));
+    // A copy: the hook may return a reference to state of its own that the next call changes.
+    // NOLINTNEXTLINE(performance-unnecessary-copy-initialization)
     const Input applied = actuate(t, state, out.command);
     observe(Record<State, Input>{t, state, out.command, applied, out.law, out.status});
     const auto rhs = [&](const Scalar& /*t*/, const State& s) {

@@ -38,10 +38,10 @@ struct SwitchedGains {
 /// - `static Input input(const PowerForm&, const State&, const IntegratorInput&, const Params&)`:
 ///   the inverse input transform of (4) or (5), and whatever follows it (velocity tracking).
 /// Params are validated once, in the constructor, and stored once.
-template <typename Spec_>
+template <typename ControllerSpec>
 class SwitchedController {
  public:
-  using Spec = Spec_;  ///< what this controller is for (see above)
+  using Spec = ControllerSpec;  ///< what this controller is for (see above)
   using Scalar = typename Spec::Scalar;
   using State = typename Spec::State;
   using Input = typename Spec::Input;

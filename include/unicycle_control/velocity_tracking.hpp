@@ -39,9 +39,9 @@ struct VelocityTrackingParams {
 
 /// @brief The dynamic unicycle seen by the tracked kinematic controller: the kinematic
 /// controller's x, laws and (v, ω) on the pose, then (F, N) from tracking that (v, ω).
-template <typename Scalar_>
+template <typename ScalarType>
 struct TrackedKinematicControllerSpec {
-  using Scalar = Scalar_;
+  using Scalar = ScalarType;
   using State = DynamicState<Scalar>;
   using Input = Wrench<Scalar>;
   using Params = VelocityTrackingParams<Scalar>;

@@ -3,7 +3,10 @@
 /// their names cannot drift (tests/check_aliases.py fails when a template has none).
 #pragma once
 
-// NOLINTNEXTLINE(cppcoreguidelines-macro-usage): an alias pair per name needs token pasting.
+// An alias pair per name needs token pasting, and Name is a template name that cannot be
+// parenthesised.
+// NOLINTBEGIN(bugprone-macro-parentheses)
 #define UNICYCLE_CONTROL_SCALAR_ALIASES(Name) \
   using Name##d = Name<double>;               \
   using Name##f = Name<float>
+// NOLINTEND(bugprone-macro-parentheses)
