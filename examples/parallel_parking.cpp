@@ -186,7 +186,7 @@ Summary summarise(const Run& run, double settle_band) {
   }
   const auto& last = run.samples.back();
   s.final_distance = last.state.head<2>().norm();
-  s.final_heading = std::abs(std::remainder(last.state[uc::state_index::kTheta], 2 * M_PI));
+  s.final_heading = std::abs(uc::wrap_angle(last.state[uc::state_index::kTheta]));
   if (last_outside < last.t) s.settling_time = std::max(0.0, last_outside);
   return s;
 }

@@ -23,7 +23,7 @@ namespace uc = unicycle_control;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = EIGEN_PI;  // the one pi of the library and its examples
 constexpr double kPhysicsDt = 1e-3;
 constexpr double kNearGoal = 0.05;  // m: switches closer than this are chatter
 

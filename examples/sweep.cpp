@@ -29,7 +29,7 @@ namespace uc = unicycle_control;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = EIGEN_PI;  // the one pi of the library and its examples
 
 constexpr const char* kHeader =
     "index,x0,y0,theta0,reached,settling_time,switches,final_distance,final_heading";
