@@ -27,6 +27,21 @@ target_link_libraries(unicycle_control_tests PRIVATE
   unicycle_control::unicycle_control unicycle_control_catch_main unicycle_control_dev_options)
 catch_discover_tests(unicycle_control_tests EXTRA_ARGS --warn NoTests)
 
+# Every public template's d/f aliases, generated from the headers by tests/compile/check.py and
+# compiled into the unit tests: a missing alias is a build error here (and for the mutation tool).
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_FOUND)
+  file(GLOB alias_headers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/include/unicycle_control/*.hpp)
+  set(alias_source ${CMAKE_CURRENT_BINARY_DIR}/generated/test_aliases.cpp)
+  file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/generated)
+  add_custom_command(OUTPUT ${alias_source}
+    COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/compile/check.py emit-aliases
+      ${PROJECT_SOURCE_DIR} ${alias_source}
+    DEPENDS ${alias_headers} ${CMAKE_CURRENT_SOURCE_DIR}/compile/check.py
+    COMMENT "Generating the alias instantiations")
+  target_sources(unicycle_control_tests PRIVATE ${alias_source})
+endif()
+
 # Counting malloc needs a binary of its own (it replaces malloc) and no sanitizer, which
 # replaces malloc itself.
 if(NOT UNICYCLE_CONTROL_SANITIZE)

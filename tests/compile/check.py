@@ -14,6 +14,8 @@
       finds every public template whose first parameter is Scalar (and whose others have
       defaults), generates a file that instantiates its d and f aliases and checks that they
       name Name<double> and Name<float>, and compiles it: a new template without aliases fails.
+  check.py emit-aliases SOURCE_DIR OUT
+      writes that file to OUT; CMake compiles it into the unit tests as well.
 """
 import concurrent.futures
 import os
@@ -111,7 +113,7 @@ def type_errors(cxx, eigen, root, work):
 
 
 TEMPLATE = re.compile(
-    r"^template <typename Scalar_?((?:, [^>]*?=[^>]*?)*)>\s*\n"
+    r"^template <typename (?:Scalar|ScalarType)((?:, [^>]*?=[^>]*?)*)>\s*\n"
     r"(?:struct|class|using)\s+(\w+)", re.M)
 
 
@@ -126,7 +128,7 @@ def scalar_templates(root):
     return found
 
 
-def aliases(cxx, eigen, root, work):
+def alias_source(root):
     names = scalar_templates(root)
     lines = ['#include <type_traits>', '#include "unicycle_control/unicycle_control.hpp"',
              "namespace uc = unicycle_control;"]
@@ -135,8 +137,22 @@ def aliases(cxx, eigen, root, work):
         lines.append(f"static_assert(std::is_same_v<uc::{name}d, uc::{name}<double>>);")
         lines.append(f"static_assert(std::is_same_v<uc::{name}f, uc::{name}<float>>);")
         lines.append(f"static_assert(sizeof(uc::{name}d) > 0 && sizeof(uc::{name}f) > 0);")
+    return names, "\n".join(lines) + "\n"
+
+
+def emit_aliases(root, out):
+    """Writes the alias file to OUT (compiled into the unit tests, so that a template's missing
+    alias is a build error there too), rewriting it only when its text changes."""
+    _, text = alias_source(root)
+    if not out.exists() or out.read_text() != text:
+        out.write_text(text)
+    return 0
+
+
+def aliases(cxx, eigen, root, work):
+    names, text = alias_source(root)
     source = work / "aliases.cpp"
-    source.write_text("\n".join(lines) + "\n")
+    source.write_text(text)
     result = run(compile_cmd(cxx, eigen, root, [], source))
     if result.returncode != 0:
         print(result.stderr[:5000])
@@ -150,6 +166,8 @@ def aliases(cxx, eigen, root, work):
 
 
 def main():
+    if sys.argv[1] == "emit-aliases":  # check.py emit-aliases SOURCE_DIR OUT
+        return emit_aliases(pathlib.Path(sys.argv[2]), pathlib.Path(sys.argv[3]))
     mode, cxx, eigen, root, work = sys.argv[1:6]
     root, work = pathlib.Path(root), pathlib.Path(work)
     work.mkdir(parents=True, exist_ok=True)
