@@ -263,14 +263,20 @@ int run(const RunOptions& o) {
 }
 
 int merge(const std::string& output, const std::vector<std::string>& inputs) {
+  // Any of the examples' per-run CSVs whose first column is the run index (sweep's, compare's):
+  // every input must have the first one's header.
   std::vector<std::pair<long, std::string>> rows;
+  std::string header;
   for (const std::string& input : inputs) {
     std::ifstream in(input);
     if (!in) cli::fail("merge: cannot read '" + input + "'");
     std::string line;
-    if (!std::getline(in, line) || line != kHeader) {
-      cli::fail(std::string("merge: '") + input + "' is not a sweep output (header differs)");
+    if (!std::getline(in, line) || line.rfind("index,", 0) != 0 ||
+        (!header.empty() && line != header)) {
+      cli::fail(std::string("merge: '") + input +
+                "' is not a shard of the same output (header differs)");
     }
+    header = line;
     while (std::getline(in, line)) {
       if (line.empty()) continue;
       const std::string index = line.substr(0, line.find(','));
@@ -298,7 +304,7 @@ int merge(const std::string& output, const std::vector<std::string>& inputs) {
   }
   std::ofstream out(output);
   if (!out) cli::fail(std::string("merge: cannot write '") + output + "'");
-  out << kHeader << '\n';
+  out << header << '\n';
   for (const auto& r : rows) out << r.second << '\n';
   std::fprintf(stderr, "merged %zu rows from %zu files into %s\n", rows.size(), inputs.size(),
                output.c_str());

@@ -191,9 +191,18 @@ if(UNICYCLE_CONTROL_BUILD_EXAMPLES)
     PASS_REGULAR_EXPRESSION "diff_drive_robot: --goal is required")
 endif()
 
+# The head-to-head comparison: summary columns, shard merge, bad flags (tests/check_compare.py).
+if(UNICYCLE_CONTROL_BUILD_EXAMPLES AND Python3_FOUND)
+  add_test(NAME compare_summary_shards_and_flags
+    COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_compare.py
+      $<TARGET_FILE:compare> $<TARGET_FILE:sweep> ${CMAKE_CURRENT_BINARY_DIR}/compare)
+  set_tests_properties(compare_summary_shards_and_flags PROPERTIES
+    PASS_REGULAR_EXPRESSION "all compare checks passed")
+endif()
+
 # Every example has --version, and takes --flag=value as well as --flag value (CLI11).
 if(UNICYCLE_CONTROL_BUILD_EXAMPLES)
-  foreach(example parallel_parking diff_drive_robot robustness sweep)
+  foreach(example parallel_parking diff_drive_robot robustness sweep compare)
     add_test(NAME ${example}_version COMMAND ${example} --version)
     set_tests_properties(${example}_version PROPERTIES
       PASS_REGULAR_EXPRESSION "^${example} \\(unicycle_control ${PROJECT_VERSION}\\)")

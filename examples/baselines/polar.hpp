@@ -24,7 +24,7 @@ struct PolarParams {
   double k_beta = 3.0;         // PythonRobotics' sign: w = k_alpha alpha - k_beta beta (Corke's -3)
   double max_speed = 15.0;     // [m/s] (move_to_pose.py's MAX_LINEAR_SPEED)
   double max_turn_rate = 7.0;  // [rad/s] (MAX_ANGULAR_SPEED)
-  double goal_distance = 0.001;  // [m]: move_to_pose.py stops below it
+  double goal_distance = 0.001;  // [m]: move_to_pose.py stops below it (0: never stop)
 };
 
 constexpr double kPi = EIGEN_PI;  // in double, as numpy's np.pi

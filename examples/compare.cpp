@@ -1,0 +1,491 @@
+// Head to head: the paper's switched controllers and the controllers a robot developer already
+// knows (examples/baselines: Nav2's graceful controller, the polar move-to-pose law), on the same
+// seeded starts, robot, control rate, limits, noise and delay. One table row per controller,
+// a summary CSV and a per-run CSV (shards merge with `sweep merge`).
+#include <unistd.h>
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <deque>
+#include <fstream>
+#include <limits>
+#include <random>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <type_traits>
+#include <vector>
+
+#include "baselines/graceful.hpp"
+#include "baselines/polar.hpp"
+#include "cli.hpp"
+#include "unicycle_control/unicycle_control.hpp"
+
+namespace uc = unicycle_control;
+
+namespace {
+
+constexpr double kPi = EIGEN_PI;
+constexpr double kPhysicsDt = 1e-3;
+constexpr double kStartRadius = 10.0;   // starts uniform over the disc of this radius [m]
+constexpr double kHeldPosition = 0.03;  // held: within 3 cm and 3 degrees over the last 10 s
+constexpr double kHeldHeading = 3 * kPi / 180;
+constexpr double kHeldWindow = 10.0;
+constexpr double kTrackingGain = 200.0;  // F = 200 (v_ref - v), N = 200 (w_ref - w): Table 1
+const uc::VelocityLimitsd kReferenceLimits{1.0, 2.0, uc::LimitMode::kPreserveDirection};
+
+constexpr const char* kSummaryHeader =
+    "robot,controller,samples,reached_pct,t50,t90,max_excursion_ratio,max_turn_rate,"
+    "max_winding_turns,switches_p99,final_error_p90,held_pct";
+constexpr const char* kRunHeader =
+    "index,robot,controller,start,x0,y0,theta0,reached,reach_time,excursion_ratio,"
+    "max_turn_rate,winding_turns,switches,final_error,held,cause";
+
+struct Options {
+  bool dynamic = false;
+  std::vector<std::string> controllers;
+  long samples = 1000;
+  unsigned long seed = 1;
+  double rate = 100;
+  double duration = 60;
+  double limit_a = 0, limit_b = 0;  // 0: the robot's default limits below
+  double noise_xy = 0, noise_theta_deg = 0;
+  long delay = 0;
+  unsigned threads = std::max(1U, std::thread::hardware_concurrency());
+  long shard = 0, shards = 1;
+  std::string summary, csv;
+  int progress = -1;
+};
+
+struct Outcome {
+  bool reached = false;
+  double reach_time = -1;
+  double excursion = 0;  // max distance / max(start distance, 1 m)
+  double turn_rate = 0;  // max |omega| [rad/s]
+  double winding = 0;    // max |theta(t) - theta(0)| / 2 pi
+  long switches = 0;
+  double final_error = 0;
+  bool held = false;
+  std::string cause;  // empty when reached
+};
+
+uc::Posed start_pose(const Options& o, long k) {
+  std::seed_seq seq{static_cast<unsigned long>(o.seed), static_cast<unsigned long>(k)};
+  std::mt19937_64 gen(seq);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const double radius = kStartRadius * std::sqrt(unit(gen));
+  const double bearing = 2 * kPi * unit(gen);
+  return {radius * std::cos(bearing), radius * std::sin(bearing),
+          uc::wrap_angle(2 * kPi * unit(gen))};
+}
+
+// A kinematic loop (pose -> (v, w)) on the dynamic robot: its (v, w), limited to the kinematic
+// robot's |v| <= 1 m/s and |w| <= 2 rad/s (direction kept), tracked by the library's
+// velocity-tracking feedback, F = 200 (v_ref - v), N = 200 (w_ref - w).
+template <typename KinematicLoop>
+class TrackedLoop {
+ public:
+  using State = uc::DynamicStated;
+  using Input = uc::Wrenchd;
+  struct Output {
+    Input command;
+    uc::Law law;
+    uc::LoopStatus status;
+  };
+  explicit TrackedLoop(KinematicLoop loop) : loop_(std::move(loop)) {}
+  void set_goal(const uc::Posed& goal) { loop_.set_goal(goal); }
+  Output update(double t, const State& measured) {
+    const auto out = loop_.update(t, uc::Posed(measured.head<3>()));
+    const uc::Velocityd reference = uc::limit(out.command, kReferenceLimits);
+    return {Input(kTrackingGain * (reference[0] - measured[3]),
+                  kTrackingGain * (reference[1] - measured[4])),
+            out.law, out.status};
+  }
+
+ private:
+  KinematicLoop loop_;
+};
+
+template <typename Model, typename Loop, typename Limit>
+Outcome run_one(const Options& o, const Model& model, Loop& loop, const uc::Posed& start,
+                long index, const Limit& limit) {
+  using State = typename Model::State;
+  using Input = typename Model::Input;
+  std::seed_seq seq{static_cast<unsigned long>(o.seed), static_cast<unsigned long>(index), 7UL};
+  std::mt19937_64 gen(seq);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  State initial = State::Zero();
+  initial.template head<3>() = start;
+  const double start_distance = std::hypot(start[0], start[1]);
+  uc::SampledSimulationOptionsd options;
+  options.control_period = 1.0 / o.rate;
+  options.physics_dt = std::min(kPhysicsDt, options.control_period);
+  options.duration = o.duration;
+  const uc::GoalTolerance<double> goal;  // 1 cm and 1 degree
+  const auto measure = [&](double, const State& s) {
+    State m = s;
+    if (o.noise_xy > 0 || o.noise_theta_deg > 0) {
+      m[0] += o.noise_xy * gauss(gen);
+      m[1] += o.noise_xy * gauss(gen);
+      m[2] += o.noise_theta_deg * kPi / 180 * gauss(gen);
+    }
+    return m;
+  };
+  std::deque<Input> pending(static_cast<std::size_t>(o.delay), Input::Zero());
+  const auto actuate = [&](double, const State&, const Input& command) {
+    pending.push_back(limit(command));
+    const Input out = pending.front();
+    pending.pop_front();
+    return out;
+  };
+  Outcome r;
+  bool inside = false, first = true, held = true;
+  uc::Law last_law = uc::Law::kSingularity;
+  const auto observe = [&](const auto& record) {
+    const State& s = record.state;
+    const double distance = std::hypot(s[0], s[1]);
+    r.excursion = std::max(r.excursion, distance / std::max(start_distance, 1.0));
+    double w = 0;  // the true turning rate: the state's on the dynamic robot, the input's else
+    if constexpr (std::is_same_v<State, uc::DynamicStated>) {
+      w = s[uc::state_index::kOmega];
+    } else {
+      w = record.applied[uc::input_index::kAngular];
+    }
+    r.turn_rate = std::max(r.turn_rate, std::abs(w));
+    r.winding = std::max(r.winding, std::abs(s[2] - start[2]) / (2 * kPi));
+    const bool within = goal.contains(uc::Posed(s.template head<3>()));
+    if (within && !inside) r.reach_time = record.t;
+    inside = within;
+    if (!first && record.law != last_law) ++r.switches;
+    first = false;
+    last_law = record.law;
+    if (record.t >= o.duration - kHeldWindow) {
+      held = held && distance <= kHeldPosition && std::abs(uc::wrap_angle(s[2])) <= kHeldHeading;
+    }
+  };
+  const State end = uc::run_sampled(model, loop, initial, options, measure, actuate, observe);
+  const bool finite = end.allFinite();
+  r.final_error = finite ? std::hypot(end[0], end[1]) : std::numeric_limits<double>::infinity();
+  r.reached = finite && inside && goal.contains(uc::Posed(end.template head<3>()));
+  r.held = finite && held;
+  if (!r.reached) {
+    r.reach_time = -1;
+    r.cause = !finite                ? "non-finite"
+              : r.excursion > 2      ? "excursion"
+              : r.winding > 2        ? "winding"
+              : r.switches > 10      ? "chatter"
+              : r.final_error > 0.05 ? "not-converged"
+                                     : "not-settled";
+  }
+  return r;
+}
+
+Outcome run_controller(const Options& o, const std::string& name, long index) {
+  const uc::Posed start = start_pose(o, index);
+  const uc::Posed origin = uc::Posed::Zero();
+  if (!o.dynamic) {
+    const uc::KinematicModeld model;
+    const uc::VelocityLimitsd limits{o.limit_a, o.limit_b, uc::LimitMode::kPreserveDirection};
+    const auto limit = [&](const uc::Velocityd& c) { return uc::limit(c, limits); };
+    if (name == "paper") {
+      uc::ControlLoop<uc::KinematicControllerd> loop;
+      return run_one(o, model, loop, start, index, limit);
+    }
+    if (name == "graceful") {
+      baselines::GracefulParams p;
+      p.v_linear_max = o.limit_a;
+      p.v_angular_max = o.limit_b;
+      p.xy_goal_tolerance = 0.01;
+      p.yaw_goal_tolerance = kPi / 180;
+      baselines::GracefulLoop loop(p);
+      loop.set_goal(origin);
+      return run_one(o, model, loop, start, index, limit);
+    }
+    // PythonRobotics' own clipping (15 m/s, 7 rad/s) stays; the robot's limits apply to it as to
+    // every controller. Its 1 mm stop belongs to move_to_pose.py's simulation, not to the law.
+    baselines::PolarParams p;
+    p.goal_distance = 0;
+    baselines::PolarLoop loop(p);
+    loop.set_goal(origin);
+    return run_one(o, model, loop, start, index, limit);
+  }
+  const uc::DynamicModeld model;  // Table 1: m = 10 kg, I = 15 kg m^2
+  const uc::WrenchLimitsd limits{o.limit_a, o.limit_b, uc::LimitMode::kClamp};
+  const auto limit = [&](const uc::Wrenchd& c) { return uc::limit(c, limits); };
+  if (name == "paper") {
+    uc::ControlLoop<uc::DynamicControllerd> loop;
+    return run_one(o, model, loop, start, index, limit);
+  }
+  if (name == "paper-tracked") {
+    uc::ControlLoop<uc::TrackedKinematicControllerd> loop;
+    return run_one(o, model, loop, start, index, limit);
+  }
+  if (name == "graceful") {
+    baselines::GracefulParams p;  // speeds as on the kinematic robot
+    p.v_linear_max = kReferenceLimits.max_speed;
+    p.v_angular_max = kReferenceLimits.max_turn_rate;
+    p.xy_goal_tolerance = 0.01;
+    p.yaw_goal_tolerance = kPi / 180;
+    baselines::GracefulLoop kinematic(p);
+    kinematic.set_goal(origin);
+    TrackedLoop<baselines::GracefulLoop> loop(kinematic);
+    return run_one(o, model, loop, start, index, limit);
+  }
+  baselines::PolarParams p;  // as on the kinematic robot; its (v, w) tracked, then limited
+  p.goal_distance = 0;
+  baselines::PolarLoop kinematic(p);
+  kinematic.set_goal(origin);
+  TrackedLoop<baselines::PolarLoop> loop(kinematic);
+  return run_one(o, model, loop, start, index, limit);
+}
+
+// The p-th percentile (nearest rank) of @p values; +inf entries are runs that did not reach.
+double percentile(std::vector<double> values, double p) {
+  if (values.empty()) return 0;
+  std::sort(values.begin(), values.end());
+  const auto rank =
+      static_cast<std::size_t>(std::ceil(p / 100 * static_cast<double>(values.size())));
+  return values[std::min(values.size() - 1, rank == 0 ? 0 : rank - 1)];
+}
+
+std::string format_time(double t) {
+  if (!std::isfinite(t)) return "";
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.2f", t);
+  return buffer;
+}
+
+void draw_progress(long done, long total) {
+  const int width = 30;
+  const int filled = total > 0 ? static_cast<int>(width * done / total) : width;
+  std::fprintf(stderr, "\r[%s%s] %ld/%ld runs ",
+               std::string(static_cast<std::size_t>(filled), '#').c_str(),
+               std::string(static_cast<std::size_t>(width - filled), ' ').c_str(), done, total);
+  std::fflush(stderr);
+}
+
+Options parse(int argc, char** argv) {
+  Options o;
+  CLI::App app(
+      "Runs the paper's switched controllers and the baselines (Nav2's graceful controller, the "
+      "polar move-to-pose law) on the same seeded starts, uniform over the disc of radius 10 m "
+      "with any heading, at rest, goal at the origin; control at --rate with a zero-order hold, "
+      "RK4 at 1 ms.");
+  cli::setup(app, "compare",
+             "Reached: within 1 cm and 1 degree from some time on to the end. Excursion: max "
+             "distance / max(start distance, 1 m). Winding: max |theta(t) - theta(0)| / 2 pi. "
+             "Held: within 3 cm and 3 degrees over the last 10 s.");
+  std::string robot = "kinematic";
+  app.add_option("--robot", robot, "kinematic | dynamic (m = 10 kg, I = 15 kg m^2)")
+      ->check(CLI::IsMember({"kinematic", "dynamic"}))
+      ->capture_default_str();
+  std::string controllers;
+  app.add_option("--controllers", controllers,
+                 "comma-separated: paper, paper-tracked (dynamic robot), graceful, polar "
+                 "(default: all for the robot)");
+  double samples = 1000, seed = 1, threads = o.threads, delay = 0;
+  app.add_option("--samples", samples, "start poses")
+      ->check(cli::whole_number(1, 1e8))
+      ->type_name("N")
+      ->capture_default_str();
+  app.add_option("--seed", seed, "seed of the starts and the noise")
+      ->check(cli::whole_number(0, 1e15))
+      ->type_name("N")
+      ->capture_default_str();
+  app.add_option("--rate", o.rate, "control rate [Hz], 1..1000")
+      ->check(
+          cli::number([](double v) { return v >= 1 && v <= 1000; }, "must be within 1..1000 Hz"))
+      ->capture_default_str();
+  app.add_option("--duration", o.duration, "simulated time per run [s] > 0")
+      ->check(cli::positive())
+      ->capture_default_str();
+  app.add_option_function<std::string>(
+         "--limits",
+         [&o](const std::string& text) {
+           const std::vector<double> v = cli::parse_list("--limits", text, 2);
+           if (!(v[0] > 0) || !(v[1] > 0))
+             throw CLI::ValidationError("--limits", "must be > 0, got " + text);
+           o.limit_a = v[0];
+           o.limit_b = v[1];
+         },
+         "|v|,|w| (kinematic, default 1,2) or |F|,|N| (dynamic, default 20,20)")
+      ->type_name("A,B");
+  app.add_option_function<std::string>(
+         "--noise",
+         [&o](const std::string& text) {
+           const std::vector<double> v = cli::parse_list("--noise", text, 2);
+           if (v[0] < 0 || v[1] < 0)
+             throw CLI::ValidationError("--noise", "must be >= 0, got " + text);
+           o.noise_xy = v[0];
+           o.noise_theta_deg = v[1];
+         },
+         "measurement noise: sigma of x, y [m] and of theta [deg] (default: 0,0)")
+      ->type_name("SXY,STH");
+  app.add_option("--delay", delay, "commands applied this many control periods late")
+      ->check(cli::whole_number(0, 1000))
+      ->type_name("K")
+      ->capture_default_str();
+  app.add_option("--threads", threads, "worker threads (default: all cores)")
+      ->check(cli::whole_number(1, 1024))
+      ->type_name("N");
+  app.add_option_function<std::string>(
+         "--shard",
+         [&o](const std::string& text) {
+           const std::size_t slash = text.find('/');
+           if (slash == std::string::npos)
+             throw CLI::ValidationError("--shard", "expected i/n, got '" + text + "'");
+           o.shards =
+               cli::whole("--shard", cli::parse_number("--shard", text.substr(slash + 1)), 1, 1e6);
+           o.shard = cli::whole("--shard", cli::parse_number("--shard", text.substr(0, slash)), 0,
+                                static_cast<double>(o.shards - 1));
+         },
+         "run only starts k with k mod n = i (default: 0/1)")
+      ->type_name("I/N");
+  app.add_option("--summary", o.summary, "one row per controller, the columns of the table");
+  app.add_option("--csv", o.csv, "one row per run and controller (merge shards with sweep merge)");
+  std::string progress = "auto";
+  app.add_option("--progress", progress, "auto (on a terminal) | on | off")
+      ->check(CLI::IsMember({"auto", "on", "off"}))
+      ->capture_default_str();
+  cli::parse(app, argc, argv);
+  o.dynamic = robot == "dynamic";
+  o.samples = static_cast<long>(samples);
+  o.seed = static_cast<unsigned long>(seed);
+  o.threads = static_cast<unsigned>(threads);
+  o.delay = static_cast<long>(delay);
+  o.progress = progress == "auto" ? -1 : progress == "on" ? 1 : 0;
+  if (o.limit_a == 0) {
+    o.limit_a = o.dynamic ? 20 : 1;
+    o.limit_b = o.dynamic ? 20 : 2;
+  }
+  const std::vector<std::string> known =
+      o.dynamic ? std::vector<std::string>{"paper", "paper-tracked", "graceful", "polar"}
+                : std::vector<std::string>{"paper", "graceful", "polar"};
+  if (controllers.empty()) {
+    o.controllers = known;
+  } else {
+    std::stringstream list(controllers);
+    std::string name;
+    while (std::getline(list, name, ',')) {
+      if (std::find(known.begin(), known.end(), name) == known.end()) {
+        cli::fail("--controllers: unknown controller '" + name + "' for the " + robot + " robot");
+      }
+      o.controllers.push_back(name);
+    }
+    if (o.controllers.empty()) cli::fail("--controllers: empty list");
+  }
+  return o;
+}
+
+int compare(const Options& o) {
+  std::vector<long> starts;
+  for (long k = o.shard; k < o.samples; k += o.shards) starts.push_back(k);
+  const std::size_t nc = o.controllers.size();
+  std::vector<Outcome> results(starts.size() * nc);
+  std::atomic<std::size_t> next{0};
+  std::atomic<long> done{0};
+  const bool progress = o.progress == 1 || (o.progress == -1 && isatty(STDERR_FILENO));
+  const auto worker = [&] {
+    for (std::size_t i = next++; i < results.size(); i = next++) {
+      results[i] = run_controller(o, o.controllers[i % nc], starts[i / nc]);
+      ++done;
+    }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned k = 1; k < o.threads; ++k) pool.emplace_back(worker);
+  if (progress) {
+    std::thread bar([&] {
+      while (done < static_cast<long>(results.size())) {
+        draw_progress(done, static_cast<long>(results.size()));
+        std::this_thread::sleep_for(std::chrono::milliseconds(200));
+      }
+    });
+    worker();
+    for (auto& t : pool) t.join();
+    bar.join();
+    draw_progress(done, static_cast<long>(results.size()));
+    std::fprintf(stderr, "\n");
+  } else {
+    worker();
+    for (auto& t : pool) t.join();
+  }
+
+  const char* robot = o.dynamic ? "dynamic" : "kinematic";
+  std::ostringstream summary;
+  summary << kSummaryHeader << '\n';
+  std::printf(
+      "%ld starts (shard %ld/%ld), seed %lu, %s robot, %g Hz, %g s, limits %g,%g, noise "
+      "%g m %g deg, delay %ld\n",
+      static_cast<long>(starts.size()), o.shard, o.shards, o.seed, robot, o.rate, o.duration,
+      o.limit_a, o.limit_b, o.noise_xy, o.noise_theta_deg, o.delay);
+  std::printf("%-14s %8s %7s %7s %9s %9s %8s %9s %10s %7s\n", "controller", "reached", "t50", "t90",
+              "excursion", "turn rate", "winding", "switches", "final p90", "held");
+  for (std::size_t c = 0; c < nc; ++c) {
+    std::vector<double> reach, switches, final_error;
+    double excursion = 0, turn_rate = 0, winding = 0;
+    long reached = 0, held = 0;
+    for (std::size_t s = 0; s < starts.size(); ++s) {
+      const Outcome& r = results[s * nc + c];
+      reach.push_back(r.reached ? r.reach_time : std::numeric_limits<double>::infinity());
+      switches.push_back(static_cast<double>(r.switches));
+      final_error.push_back(r.final_error);
+      excursion = std::max(excursion, r.excursion);
+      turn_rate = std::max(turn_rate, r.turn_rate);
+      winding = std::max(winding, r.winding);
+      reached += r.reached ? 1 : 0;
+      held += r.held ? 1 : 0;
+    }
+    const double n = static_cast<double>(starts.size());
+    const double pct = 100.0 * static_cast<double>(reached) / n;
+    const std::string t50 = format_time(percentile(reach, 50));
+    const std::string t90 = format_time(percentile(reach, 90));
+    char row[512];
+    std::snprintf(row, sizeof row, "%s,%s,%zu,%.1f,%s,%s,%.3f,%.3f,%.3f,%.0f,%.3g,%.1f", robot,
+                  o.controllers[c].c_str(), starts.size(), pct, t50.c_str(), t90.c_str(), excursion,
+                  turn_rate, winding, percentile(switches, 99), percentile(final_error, 90),
+                  100.0 * static_cast<double>(held) / n);
+    summary << row << '\n';
+    std::printf("%-14s %7.1f%% %7s %7s %9.3f %9.3f %8.3f %9.0f %10.3g %6.1f%%\n",
+                o.controllers[c].c_str(), pct, t50.empty() ? "-" : t50.c_str(),
+                t90.empty() ? "-" : t90.c_str(), excursion, turn_rate, winding,
+                percentile(switches, 99), percentile(final_error, 90),
+                100.0 * static_cast<double>(held) / n);
+  }
+  if (!o.summary.empty()) {
+    std::ofstream out(o.summary);
+    out << summary.str();
+    if (!out) cli::fail("--summary: cannot write '" + o.summary + "'");
+  }
+  if (!o.csv.empty()) {
+    std::ofstream out(o.csv);
+    out << kRunHeader << '\n';
+    for (std::size_t s = 0; s < starts.size(); ++s) {
+      const uc::Posed start = start_pose(o, starts[s]);
+      for (std::size_t c = 0; c < nc; ++c) {
+        const Outcome& r = results[s * nc + c];
+        char row[512];
+        std::snprintf(row, sizeof row,
+                      "%ld,%s,%s,%ld,%.9g,%.9g,%.9g,%d,%.2f,%.6g,%.6g,%.6g,%ld,%.6g,%d,%s",
+                      starts[s] * static_cast<long>(nc) + static_cast<long>(c), robot,
+                      o.controllers[c].c_str(), starts[s], start[0], start[1], start[2],
+                      r.reached ? 1 : 0, r.reach_time, r.excursion, r.turn_rate, r.winding,
+                      r.switches, r.final_error, r.held ? 1 : 0, r.cause.c_str());
+        out << row << '\n';
+      }
+    }
+    if (!out) cli::fail("--csv: cannot write '" + o.csv + "'");
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return compare(parse(argc, argv));
+  } catch (const std::exception& e) {
+    cli::fail(e.what());
+  }
+}

@@ -1,0 +1,88 @@
+#!/usr/bin/env python3
+"""ctest check of examples/compare: the summary has exactly the documented columns and one row
+per controller, with values in their ranges; shards merged by `sweep merge` equal the unsharded
+per-run CSV byte for byte; bad flags exit 2 naming the flag and write nothing.
+
+  check_compare.py COMPARE SWEEP WORK_DIR
+"""
+import csv
+import os
+import subprocess
+import sys
+
+COLUMNS = ("robot,controller,samples,reached_pct,t50,t90,max_excursion_ratio,max_turn_rate,"
+           "max_winding_turns,switches_p99,final_error_p90,held_pct").split(",")
+failures = []
+
+
+def check(ok, what):
+    if not ok:
+        failures.append(what)
+        print("FAILED:", what)
+
+
+def run(*args):
+    return subprocess.run(list(args), capture_output=True, text=True)
+
+
+def main():
+    compare, sweep, work = sys.argv[1:4]
+    os.makedirs(work, exist_ok=True)
+    path = lambda name: os.path.join(work, name)
+    for robot, controllers in (("kinematic", ["paper", "graceful", "polar"]),
+                               ("dynamic", ["paper", "paper-tracked", "graceful", "polar"])):
+        summary, runs = path(f"{robot}-summary.csv"), path(f"{robot}-runs.csv")
+        r = run(compare, "--robot", robot, "--samples", "24", "--duration", "20", "--threads", "2",
+                "--progress", "off", "--summary", summary, "--csv", runs)
+        check(r.returncode == 0, f"{robot}: exit {r.returncode}: {r.stderr}")
+        with open(summary) as f:
+            header = f.readline().strip().split(",")
+            rows = list(csv.DictReader(f, fieldnames=header))
+        check(header == COLUMNS, f"{robot}: summary columns {header}")
+        check([row["controller"] for row in rows] == controllers, f"{robot}: rows {rows}")
+        for row in rows:
+            check(row["robot"] == robot and row["samples"] == "24", f"{robot}: {row}")
+            check(0 <= float(row["reached_pct"]) <= 100, f"{robot}: reached_pct {row}")
+            check(0 <= float(row["held_pct"]) <= 100, f"{robot}: held_pct {row}")
+            check(float(row["max_excursion_ratio"]) >= 0, f"{robot}: excursion {row}")
+            # t50 and t90 are empty exactly when too few runs reached.
+            reached = float(row["reached_pct"])
+            check((row["t90"] == "") == (reached < 90), f"{robot}: t90 vs reached {row}")
+            check((row["t50"] == "") == (reached < 50), f"{robot}: t50 vs reached {row}")
+        with open(runs) as f:
+            lines = f.read().strip().split("\n")
+        check(len(lines) == 1 + 24 * len(controllers), f"{robot}: {len(lines)} run rows")
+        # Shards merged equal the whole, byte for byte.
+        shards = []
+        for i in range(3):
+            shard = path(f"{robot}-shard{i}.csv")
+            r = run(compare, "--robot", robot, "--samples", "24", "--duration", "20", "--shard",
+                    f"{i}/3", "--threads", "1", "--progress", "off", "--csv", shard)
+            check(r.returncode == 0, f"{robot} shard {i}: exit {r.returncode}")
+            shards.append(shard)
+        merged = path(f"{robot}-merged.csv")
+        r = run(sweep, "merge", merged, *shards)
+        check(r.returncode == 0, f"{robot}: merge exit {r.returncode}: {r.stderr}")
+        check(open(merged, "rb").read() == open(runs, "rb").read(), f"{robot}: merged != whole")
+    # Bad input: exit 2, the flag named, nothing written.
+    out = path("bad.csv")
+    for args, flag in ((["--robot", "boat"], "--robot"), (["--controllers", "pid"], "--controllers"),
+                       (["--controllers", "paper-tracked"], "--controllers"),
+                       (["--rate", "0"], "--rate"), (["--samples", "0"], "--samples"),
+                       (["--duration", "-1"], "--duration"), (["--limits", "1,0"], "--limits"),
+                       (["--limits", "1"], "--limits"), (["--noise", "-0.1,1"], "--noise"),
+                       (["--shard", "3/3"], "--shard"), (["--shard", "x"], "--shard"),
+                       (["--bogus", "1"], "--bogus")):
+        if os.path.exists(out):
+            os.remove(out)
+        r = run(compare, *args, "--samples" if "--samples" not in args else "--seed", "2",
+                "--csv", out, "--progress", "off")
+        check(r.returncode == 2 and "compare:" in r.stderr and flag in r.stderr,
+              f"{args}: exit {r.returncode}, stderr {r.stderr!r}")
+        check(not os.path.exists(out), f"{args}: wrote {out}")
+    print(f"{len(failures)} failed" if failures else "all compare checks passed")
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
