@@ -4,6 +4,7 @@
 // a summary CSV and a per-run CSV (shards merge with `sweep merge`).
 #include <unistd.h>
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -55,7 +56,7 @@ struct Options {
   long delay = 0;
   unsigned threads = std::max(1U, std::thread::hardware_concurrency());
   long shard = 0, shards = 1;
-  std::string summary, csv;
+  std::string summary, csv, paths;
   int progress = -1;
 };
 
@@ -108,9 +109,12 @@ class TrackedLoop {
   KinematicLoop loop_;
 };
 
+// (t, x, y, theta) of a run at 10 Hz, for --paths.
+using Path = std::vector<std::array<double, 4>>;
+
 template <typename Model, typename Loop, typename Limit>
 Outcome run_one(const Options& o, const Model& model, Loop& loop, const uc::Posed& start,
-                long index, const Limit& limit) {
+                long index, const Limit& limit, Path* path) {
   using State = typename Model::State;
   using Input = typename Model::Input;
   std::seed_seq seq{static_cast<unsigned long>(o.seed), static_cast<unsigned long>(index), 7UL};
@@ -145,6 +149,10 @@ Outcome run_one(const Options& o, const Model& model, Loop& loop, const uc::Pose
   uc::Law last_law = uc::Law::kSingularity;
   const auto observe = [&](const auto& record) {
     const State& s = record.state;
+    if (path != nullptr &&
+        std::lround(record.t * o.rate) % std::max(1L, std::lround(o.rate / 10)) == 0) {
+      path->push_back({record.t, s[0], s[1], s[2]});
+    }
     const double distance = std::hypot(s[0], s[1]);
     r.excursion = std::max(r.excursion, distance / std::max(start_distance, 1.0));
     double w = 0;  // the true turning rate: the state's on the dynamic robot, the input's else
@@ -182,7 +190,8 @@ Outcome run_one(const Options& o, const Model& model, Loop& loop, const uc::Pose
   return r;
 }
 
-Outcome run_controller(const Options& o, const std::string& name, long index) {
+Outcome run_controller(const Options& o, const std::string& name, long index,
+                       Path* path = nullptr) {
   const uc::Posed start = start_pose(o, index);
   const uc::Posed origin = uc::Posed::Zero();
   if (!o.dynamic) {
@@ -191,7 +200,7 @@ Outcome run_controller(const Options& o, const std::string& name, long index) {
     const auto limit = [&](const uc::Velocityd& c) { return uc::limit(c, limits); };
     if (name == "paper") {
       uc::ControlLoop<uc::KinematicControllerd> loop;
-      return run_one(o, model, loop, start, index, limit);
+      return run_one(o, model, loop, start, index, limit, path);
     }
     if (name == "graceful") {
       baselines::GracefulParams p;
@@ -201,7 +210,7 @@ Outcome run_controller(const Options& o, const std::string& name, long index) {
       p.yaw_goal_tolerance = kPi / 180;
       baselines::GracefulLoop loop(p);
       loop.set_goal(origin);
-      return run_one(o, model, loop, start, index, limit);
+      return run_one(o, model, loop, start, index, limit, path);
     }
     // PythonRobotics' own clipping (15 m/s, 7 rad/s) stays; the robot's limits apply to it as to
     // every controller. Its 1 mm stop belongs to move_to_pose.py's simulation, not to the law.
@@ -209,18 +218,18 @@ Outcome run_controller(const Options& o, const std::string& name, long index) {
     p.goal_distance = 0;
     baselines::PolarLoop loop(p);
     loop.set_goal(origin);
-    return run_one(o, model, loop, start, index, limit);
+    return run_one(o, model, loop, start, index, limit, path);
   }
   const uc::DynamicModeld model;  // Table 1: m = 10 kg, I = 15 kg m^2
   const uc::WrenchLimitsd limits{o.limit_a, o.limit_b, uc::LimitMode::kClamp};
   const auto limit = [&](const uc::Wrenchd& c) { return uc::limit(c, limits); };
   if (name == "paper") {
     uc::ControlLoop<uc::DynamicControllerd> loop;
-    return run_one(o, model, loop, start, index, limit);
+    return run_one(o, model, loop, start, index, limit, path);
   }
   if (name == "paper-tracked") {
     uc::ControlLoop<uc::TrackedKinematicControllerd> loop;
-    return run_one(o, model, loop, start, index, limit);
+    return run_one(o, model, loop, start, index, limit, path);
   }
   if (name == "graceful") {
     baselines::GracefulParams p;  // speeds as on the kinematic robot
@@ -231,14 +240,14 @@ Outcome run_controller(const Options& o, const std::string& name, long index) {
     baselines::GracefulLoop kinematic(p);
     kinematic.set_goal(origin);
     TrackedLoop<baselines::GracefulLoop> loop(kinematic);
-    return run_one(o, model, loop, start, index, limit);
+    return run_one(o, model, loop, start, index, limit, path);
   }
   baselines::PolarParams p;  // as on the kinematic robot; its (v, w) tracked, then limited
   p.goal_distance = 0;
   baselines::PolarLoop kinematic(p);
   kinematic.set_goal(origin);
   TrackedLoop<baselines::PolarLoop> loop(kinematic);
-  return run_one(o, model, loop, start, index, limit);
+  return run_one(o, model, loop, start, index, limit, path);
 }
 
 // The p-th percentile (nearest rank) of @p values; +inf entries are runs that did not reach.
@@ -345,6 +354,8 @@ Options parse(int argc, char** argv) {
       ->type_name("I/N");
   app.add_option("--summary", o.summary, "one row per controller, the columns of the table");
   app.add_option("--csv", o.csv, "one row per run and controller (merge shards with sweep merge)");
+  app.add_option("--paths", o.paths,
+                 "the paths (t, x, y, theta at 10 Hz) of each controller's three worst runs");
   std::string progress = "auto";
   app.add_option("--progress", progress, "auto (on a terminal) | on | off")
       ->check(CLI::IsMember({"auto", "on", "off"}))
@@ -476,6 +487,34 @@ int compare(const Options& o) {
       }
     }
     if (!out) cli::fail("--csv: cannot write '" + o.csv + "'");
+  }
+  if (!o.paths.empty()) {
+    // Worst first: not reached, then the largest final error, then the largest excursion.
+    std::ofstream out(o.paths);
+    out << "controller,index,t,x,y,theta\n";
+    for (std::size_t c = 0; c < nc; ++c) {
+      std::vector<std::size_t> order(starts.size());
+      for (std::size_t s = 0; s < order.size(); ++s) order[s] = s;
+      const auto worse = [&](std::size_t a, std::size_t b) {
+        const Outcome& x = results[a * nc + c];
+        const Outcome& y = results[b * nc + c];
+        if (x.reached != y.reached) return !x.reached;
+        if (x.final_error != y.final_error) return x.final_error > y.final_error;
+        return x.excursion > y.excursion;
+      };
+      std::stable_sort(order.begin(), order.end(), worse);
+      for (std::size_t w = 0; w < std::min<std::size_t>(3, order.size()); ++w) {
+        Path path;
+        run_controller(o, o.controllers[c], starts[order[w]], &path);
+        for (const auto& p : path) {
+          char row[256];
+          std::snprintf(row, sizeof row, "%s,%ld,%.2f,%.6g,%.6g,%.6g", o.controllers[c].c_str(),
+                        starts[order[w]], p[0], p[1], p[2], p[3]);
+          out << row << '\n';
+        }
+      }
+    }
+    if (!out) cli::fail("--paths: cannot write '" + o.paths + "'");
   }
   return 0;
 }

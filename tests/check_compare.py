@@ -32,8 +32,9 @@ def main():
     for robot, controllers in (("kinematic", ["paper", "graceful", "polar"]),
                                ("dynamic", ["paper", "paper-tracked", "graceful", "polar"])):
         summary, runs = path(f"{robot}-summary.csv"), path(f"{robot}-runs.csv")
+        paths = path(f"{robot}-paths.csv")
         r = run(compare, "--robot", robot, "--samples", "24", "--duration", "20", "--threads", "2",
-                "--progress", "off", "--summary", summary, "--csv", runs)
+                "--progress", "off", "--summary", summary, "--csv", runs, "--paths", paths)
         check(r.returncode == 0, f"{robot}: exit {r.returncode}: {r.stderr}")
         with open(summary) as f:
             header = f.readline().strip().split(",")
@@ -49,6 +50,12 @@ def main():
             reached = float(row["reached_pct"])
             check((row["t90"] == "") == (reached < 90), f"{robot}: t90 vs reached {row}")
             check((row["t50"] == "") == (reached < 50), f"{robot}: t50 vs reached {row}")
+        # --paths: each controller's three worst runs, from t = 0 at 10 Hz.
+        traced = {}
+        for row in csv.DictReader(open(paths)):
+            traced.setdefault(row["controller"], set()).add(row["index"])
+        check({c: len(i) for c, i in traced.items()} == {c: 3 for c in controllers},
+              f"{robot}: paths {traced}")
         with open(runs) as f:
             lines = f.read().strip().split("\n")
         check(len(lines) == 1 + 24 * len(controllers), f"{robot}: {len(lines)} run rows")
