@@ -189,3 +189,20 @@ TEST_CASE("run sampled hands every record to the observer and returns the final 
   for (int j = 0; j < 20; ++j) s = rk4_step(rhs, 0.0, s, 1e-3);
   CHECK(end == s);
 }
+
+TEST_CASE("simulate sampled allocates its record once and checks options before sizing it",
+          "[sampled]") {
+  // The record is reserved once from duration / control_period: no regrowth (150 records, not a
+  // power of two, so a doubling vector would show a larger capacity).
+  ControlLoop<DynamicControllerd> loop;
+  const auto records =
+      simulate_sampled(DynamicModeld{}, loop, DynamicStated(0.0, 2.0, 0.0, 0.0, 0.0),
+                       SampledSimulationOptionsd{0.02, 1e-3, 3.0});
+  REQUIRE(records.size() == 150);
+  CHECK(records.capacity() == records.size());
+  // A negative period would size the record from -duration / period: refused first, by name.
+  ControlLoop<DynamicControllerd> other;
+  CHECK_THROWS_WITH(simulate_sampled(DynamicModeld{}, other, DynamicStated::Zero(),
+                                     SampledSimulationOptionsd{-0.02, -1e-3, 3.0}),
+                    Catch::Matchers::Contains("SampledSimulationOptions::control_period"));
+}

@@ -264,3 +264,14 @@ TEST_CASE("a switched law built directly refuses a non-positive eta bar", "[eta]
   }
   CHECK(Switched(KinematicInvariantLawd{}, KinematicSingularityLawd{}, 2.5).eta_bar() == 2.5);
 }
+
+TEST_CASE("the switched law's threshold is eta bar plus h out of the invariant law only",
+          "[eta]") {
+  const SwitchedLaw<KinematicInvariantLawd, KinematicSingularityLawd> law(
+      KinematicInvariantLawd{}, KinematicSingularityLawd{}, 3.0);
+  CHECK(law.threshold(Law::kInvariant, 0.5) == 3.5);
+  CHECK(law.threshold(Law::kSingularity, 0.5) == 3.0);
+  CHECK(law.threshold(Law::kInvariant, 0.0) == 3.0);
+  CHECK(switch_threshold(2.0, 0.25, Law::kInvariant) == 2.25);
+  CHECK(switch_threshold(2.0, 0.25, Law::kSingularity) == 2.0);
+}

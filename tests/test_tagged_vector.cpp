@@ -30,9 +30,16 @@ TEST_CASE("quantities of the same size do not convert into each other", "[types]
   STATIC_REQUIRE_FALSE(std::is_convertible_v<PowerFormd, IntegratorStated>);
   STATIC_REQUIRE_FALSE(std::is_convertible_v<WheelSpeedsd, WheelTorquesd>);
   STATIC_REQUIRE_FALSE(std::is_convertible_v<IntegratorInputd, Velocityd>);
-  // Nor across scalar types or sizes.
+  // Nor across scalar types or sizes, nor from a matrix with more than one column.
   STATIC_REQUIRE_FALSE(std::is_convertible_v<Posef, Posed>);
   STATIC_REQUIRE_FALSE(std::is_convertible_v<Eigen::Vector2d, Posed>);
+  STATIC_REQUIRE_FALSE(std::is_convertible_v<Eigen::Matrix3d, Posed>);
+  STATIC_REQUIRE(std::is_convertible_v<Eigen::VectorXd, Posed>);  // sized at run time
+  // The coefficient constructor takes exactly Rows values, each convertible to Scalar.
+  STATIC_REQUIRE(std::is_constructible_v<Posed, double, double, double>);
+  STATIC_REQUIRE_FALSE(std::is_constructible_v<Posed, double, double>);
+  STATIC_REQUIRE_FALSE(std::is_constructible_v<Velocityd, double, double, double>);
+  STATIC_REQUIRE_FALSE(std::is_constructible_v<Velocityd, double, const char*>);
   STATIC_REQUIRE_FALSE(std::is_convertible_v<Eigen::Vector3f, Posed>);
 }
 
