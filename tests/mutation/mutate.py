@@ -150,10 +150,12 @@ def discover_units(build):
     with open(os.path.join(build, "compile_commands.json"), encoding="utf-8") as f:
         commands = json.load(f)
     tests_dir = os.path.join(ROOT, "tests")
+    generated_dir = os.path.realpath(os.path.join(build, "tests", "generated"))  # test_aliases.cpp
     by_object = {}
     for c in commands:
         src = os.path.realpath(c["file"])
-        if not src.startswith(tests_dir + os.sep) or "/tests/consumer/" in src:
+        if not (src.startswith(tests_dir + os.sep) or src.startswith(generated_dir + os.sep)) or \
+                "/tests/consumer/" in src:
             continue
         args = c.get("arguments") or shlex.split(c["command"])
         obj = args[args.index("-o") + 1]
