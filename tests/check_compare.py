@@ -71,6 +71,16 @@ def main():
         r = run(sweep, "merge", merged, *shards)
         check(r.returncode == 0, f"{robot}: merge exit {r.returncode}: {r.stderr}")
         check(open(merged, "rb").read() == open(runs, "rb").read(), f"{robot}: merged != whole")
+    # Noise and delay reach the runs: the same starts give other outcomes, and a seeded run
+    # repeats exactly.
+    plain, noisy, again = path("plain.csv"), path("noisy.csv"), path("noisy2.csv")
+    for out_path in (plain, noisy, again):
+        extra = [] if out_path == plain else ["--noise", "0.01,1", "--delay", "1"]
+        r = run(compare, "--samples", "12", "--duration", "20", "--threads", "2", "--progress",
+                "off", "--csv", out_path, *extra)
+        check(r.returncode == 0, f"{extra}: exit {r.returncode}: {r.stderr}")
+    check(open(plain).read() != open(noisy).read(), "noise and delay changed nothing")
+    check(open(noisy).read() == open(again).read(), "a seeded noisy run does not repeat")
     # Bad input: exit 2, the flag named, nothing written.
     out = path("bad.csv")
     for args, flag in ((["--robot", "boat"], "--robot"), (["--controllers", "pid"], "--controllers"),
