@@ -62,8 +62,10 @@ if(UNICYCLE_CONTROL_BUILD_TESTS OR UNICYCLE_CONTROL_BUILD_EXAMPLES)
     # inlining: a known false positive (Sophus #531, gtsam #1978), not a bug of this library.
     $<$<CXX_COMPILER_ID:GNU>:-Wno-array-bounds>)
   if(UNICYCLE_CONTROL_SANITIZE)
-    # UBSan leaves 1.0 / 0.0 alone by default: float-divide-by-zero makes it an error.
-    set(sanitizers -fsanitize=address,undefined,float-divide-by-zero -fno-sanitize-recover=all
+    # UBSan leaves 1.0 / 0.0 and out-of-range float-to-integer casts alone by default:
+    # float-divide-by-zero and float-cast-overflow make them errors.
+    set(sanitizers -fsanitize=address,undefined,float-divide-by-zero,float-cast-overflow
+      -fno-sanitize-recover=all
       -fno-omit-frame-pointer)
     target_compile_options(unicycle_control_dev_options INTERFACE ${sanitizers})
     target_link_options(unicycle_control_dev_options INTERFACE ${sanitizers})

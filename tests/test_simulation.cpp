@@ -102,3 +102,30 @@ TEST_CASE("a run shorter than half a step records the start alone", "[simulation
   CHECK(run.samples[0].command == controller(start));
   CHECK(run.switch_count() == 0);
 }
+
+TEST_CASE("runs too long to record are refused naming the step and the count", "[simulation]") {
+  using Catch::Matchers::Contains;
+  // round(duration / dt) = 1e300 samples: refused before any conversion or allocation.
+  CHECK_THROWS_WITH(simulate(KinematicModeld{}, KinematicControllerd{}, Posed(0.0, 2.0, 0.0),
+                             SimulationOptionsd{1e-300, 1.0}),
+                    Contains("SimulationOptions::dt = 1e-300") && Contains("e+299 steps"));
+  // Just over the documented bound of a recorded run, and just under it (not run: only checked).
+  CHECK_THROWS_AS(simulate(KinematicModeld{}, KinematicControllerd{}, Posed(0.0, 2.0, 0.0),
+                           SimulationOptionsd{1.0, kMaxRecordedSamples}),
+                  InvalidParameter);
+  ControlLoop<KinematicControllerd> loop;
+  CHECK_THROWS_WITH(simulate_sampled(KinematicModeld{}, loop, Posed(0.0, 2.0, 0.0),
+                                     SampledSimulationOptionsd{1e-200, 1e-300, 1.0}),
+                    Contains("SampledSimulationOptions::control_period"));
+  CHECK_THROWS_WITH(
+      simulate_sampled(KinematicModeld{}, loop, Posed(0.0, 2.0, 0.0),
+                       SampledSimulationOptionsd{0.01, 0.01, 2 * kMaxRecordedSamples * 0.01}),
+      Contains("SampledSimulationOptions::control_period"));
+  // run_sampled records nothing: its bound is where a double still counts exactly.
+  CHECK_THROWS_WITH(
+      run_sampled(
+          KinematicModeld{}, loop, Posed(0.0, 2.0, 0.0),
+          SampledSimulationOptionsd{1.0, 1e-300, 1.0}, [](double, const Posed& s) { return s; },
+          [](double, const Posed&, const Velocityd& c) { return c; }, [](const auto&) {}),
+      Contains("SampledSimulationOptions::physics_dt"));
+}

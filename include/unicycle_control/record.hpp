@@ -14,6 +14,10 @@ enum class LoopStatus {
   kInvalidMeasurement,  ///< the measurement or time was not finite: command zero
 };
 
+/// @brief The most samples a recorded run (simulate(), simulate_sampled()) holds: 1e8, about
+/// 10 GB of dynamic-model records. Longer runs are refused; run_sampled() records nothing.
+inline constexpr double kMaxRecordedSamples = 1e8;
+
 /// @brief One instant of a closed-loop run.
 template <typename State, typename Input>
 struct Record {

@@ -77,7 +77,6 @@ typename Model::State run_sampled(
     const Model& model, Loop& loop, const typename Model::State& initial,
     const SampledSimulationOptions<typename Model::State::Scalar>& options, Measure&& measure,
     Actuate&& actuate, Observe&& observe) {
-  using std::round;
   using State = typename Model::State;
   using Input = typename Model::Input;
   using Scalar = typename State::Scalar;
@@ -86,9 +85,12 @@ typename Model::State run_sampled(
   static_assert(std::is_same_v<Input, typename Loop::Input>,
                 "run_sampled: the loop must command the model's input type");
   options.validate();
-  const auto updates = static_cast<long>(round(options.duration / options.control_period));
-  const auto substeps =
-      std::max(1L, static_cast<long>(round(options.control_period / options.physics_dt)));
+  // Counts kept where a double still counts exactly (2^53); the record, if any, is bounded apart.
+  const long updates = detail::checked_step_count("SampledSimulationOptions::control_period",
+                                                  options.control_period, options.duration, 9e15);
+  const long substeps =
+      std::max(1L, detail::checked_step_count("SampledSimulationOptions::physics_dt",
+                                              options.physics_dt, options.control_period, 9e15));
   const Scalar h = options.control_period / Scalar(substeps);
   State state = initial;
   for (long k = 0; k < updates; ++k) {
@@ -114,10 +116,11 @@ std::vector<Record<typename Model::State, typename Model::Input>> simulate_sampl
     const Model& model, Loop& loop, const typename Model::State& initial,
     const SampledSimulationOptions<typename Model::State::Scalar>& options, Measure&& measure,
     Actuate&& actuate) {
-  using std::round;
   options.validate();
   std::vector<Record<typename Model::State, typename Model::Input>> records;
-  records.reserve(static_cast<std::size_t>(round(options.duration / options.control_period)));
+  records.reserve(static_cast<std::size_t>(
+      detail::checked_step_count("SampledSimulationOptions::control_period", options.control_period,
+                                 options.duration, kMaxRecordedSamples)));
   run_sampled(model, loop, initial, options, std::forward<Measure>(measure),
               std::forward<Actuate>(actuate),
               [&records](const auto& record) { records.push_back(record); });

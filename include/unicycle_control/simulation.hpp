@@ -106,11 +106,11 @@ template <typename Model, typename Controller>
 Trajectory<typename Model::State, typename Model::Input> simulate(
     const Model& model, const Controller& controller, const typename Model::State& initial,
     const SimulationOptions<typename Model::State::Scalar>& options) {
-  using std::round;
   using State = typename Model::State;
   using Scalar = typename State::Scalar;
   options.validate();
-  const auto steps = static_cast<long>(round(options.duration / options.dt));
+  const long steps = detail::checked_step_count("SimulationOptions::dt", options.dt,
+                                                options.duration, kMaxRecordedSamples - 1);
   Trajectory<State, typename Model::Input> trajectory;
   trajectory.samples.reserve(static_cast<std::size_t>(steps) + 1);
   State state = initial;

@@ -2,6 +2,7 @@
 /// @brief Parameter checks shared by the parameter structs' validate() members.
 #pragma once
 
+#include <cmath>
 #include <sstream>
 #include <string>
 
@@ -32,6 +33,23 @@ void require_non_negative(const char* field, const Scalar& value) {
   if (!is_finite(value) || value < Scalar(0)) {
     throw InvalidParameter(field, format_value(value), "must be finite and >= 0");
   }
+}
+
+/// @brief round(duration / step) as a count, refused when above @p max_count (or not finite):
+/// no float-to-integer conversion out of range, no allocation sized from unchecked input.
+/// @throws InvalidParameter naming @p step_field, its value, the duration and the count.
+template <typename Scalar>
+long checked_step_count(const char* step_field, const Scalar& step, const Scalar& duration,
+                        double max_count) {
+  using std::round;
+  const Scalar count = round(duration / step);
+  if (!(static_cast<double>(count) <= max_count)) {
+    throw InvalidParameter(step_field, format_value(step),
+                           "with duration = " + format_value(duration) + " gives " +
+                               format_value(count) + " steps, more than the " +
+                               format_value(max_count) + " allowed");
+  }
+  return static_cast<long>(count);
 }
 
 /// @brief @p params after `params.validate()`: how every constructor checks its parameters,
