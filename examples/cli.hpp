@@ -78,6 +78,26 @@ inline long whole(const std::string& flag, double value, double min, double max)
   return static_cast<long>(value);
 }
 
+/// A --shard i/n flag: run only items k with k mod n = i, 0 <= i < n <= @p max_shards.
+inline CLI::Option* add_shard(CLI::App& app, long& shard, long& shards, double max_shards,
+                              const std::string& help) {
+  return app
+      .add_option_function<std::string>(
+          "--shard",
+          [&shard, &shards, max_shards](const std::string& text) {
+            const std::size_t slash = text.find('/');
+            if (slash == std::string::npos) {
+              throw CLI::ValidationError("--shard", "expected i/n, got '" + text + "'");
+            }
+            shards =
+                whole("--shard", parse_number("--shard", text.substr(slash + 1)), 1, max_shards);
+            shard = whole("--shard", parse_number("--shard", text.substr(0, slash)), 0,
+                          static_cast<double>(shards - 1));
+          },
+          help)
+      ->type_name("I/N");
+}
+
 /// A CLI11 check: the text is a finite number with @p predicate true, @p what otherwise.
 template <typename Predicate>
 CLI::Validator number(Predicate predicate, const std::string& what) {

@@ -339,19 +339,7 @@ Options parse(int argc, char** argv) {
   app.add_option("--threads", threads, "worker threads (default: all cores)")
       ->check(cli::whole_number(1, 1024))
       ->type_name("N");
-  app.add_option_function<std::string>(
-         "--shard",
-         [&o](const std::string& text) {
-           const std::size_t slash = text.find('/');
-           if (slash == std::string::npos)
-             throw CLI::ValidationError("--shard", "expected i/n, got '" + text + "'");
-           o.shards =
-               cli::whole("--shard", cli::parse_number("--shard", text.substr(slash + 1)), 1, 1e6);
-           o.shard = cli::whole("--shard", cli::parse_number("--shard", text.substr(0, slash)), 0,
-                                static_cast<double>(o.shards - 1));
-         },
-         "run only starts k with k mod n = i (default: 0/1)")
-      ->type_name("I/N");
+  cli::add_shard(app, o.shard, o.shards, 1e6, "run only starts k with k mod n = i (default: 0/1)");
   app.add_option("--summary", o.summary, "one row per controller, the columns of the table");
   app.add_option("--csv", o.csv, "one row per run and controller (merge shards with sweep merge)");
   app.add_option("--paths", o.paths,

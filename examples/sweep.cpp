@@ -98,20 +98,8 @@ void add_run_options(CLI::App& run, RunOptions& o) {
          "worker threads (default: all cores)")
       ->check(cli::whole_number(1, 1024))
       ->type_name("K");
-  run.add_option_function<std::string>(
-         "--shard",
-         [&o](const std::string& text) {
-           const std::size_t slash = text.find('/');
-           if (slash == std::string::npos) {
-             throw CLI::ValidationError("--shard", "expected i/n, got '" + text + "'");
-           }
-           o.shards =
-               cli::whole("--shard", cli::parse_number("--shard", text.substr(slash + 1)), 1, 1e9);
-           o.shard = cli::whole("--shard", cli::parse_number("--shard", text.substr(0, slash)), 0,
-                                static_cast<double>(o.shards - 1));
-         },
-         "run only poses k with k mod n = i (0 <= i < n) (default: 0/1)")
-      ->type_name("I/N");
+  cli::add_shard(run, o.shard, o.shards, 1e9,
+                 "run only poses k with k mod n = i (0 <= i < n) (default: 0/1)");
   run.add_option("--output", o.output, "CSV output (default: standard output)");
   run.add_option_function<std::string>(
          "--progress",

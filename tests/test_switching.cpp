@@ -265,8 +265,7 @@ TEST_CASE("a switched law built directly refuses a non-positive eta bar", "[eta]
   CHECK(Switched(KinematicInvariantLawd{}, KinematicSingularityLawd{}, 2.5).eta_bar() == 2.5);
 }
 
-TEST_CASE("the switched law's threshold is eta bar plus h out of the invariant law only",
-          "[eta]") {
+TEST_CASE("the switched law's threshold is eta bar plus h out of the invariant law only", "[eta]") {
   const SwitchedLaw<KinematicInvariantLawd, KinematicSingularityLawd> law(
       KinematicInvariantLawd{}, KinematicSingularityLawd{}, 3.0);
   CHECK(law.threshold(Law::kInvariant, 0.5) == 3.5);

@@ -16,10 +16,10 @@ bool exercise() {
   start << S(0), S(2), S(0), S(0), S(0);
   uc::SimulationOptions<S> options;
   options.duration = S(40);
-  const auto dynamic = uc::simulate(uc::DynamicModel<S>{}, uc::DynamicController<S>{}, start,
-                                    options);
-  const auto tracked = uc::simulate(uc::DynamicModel<S>{},
-                                    uc::TrackedKinematicController<S>{}, start, options);
+  const auto dynamic =
+      uc::simulate(uc::DynamicModel<S>{}, uc::DynamicController<S>{}, start, options);
+  const auto tracked =
+      uc::simulate(uc::DynamicModel<S>{}, uc::TrackedKinematicController<S>{}, start, options);
   const uc::Pose<S> pose(S(0), S(2), S(0));
   const auto kinematic =
       uc::simulate(uc::KinematicModel<S>{}, uc::KinematicController<S>{}, pose, options);
