@@ -90,11 +90,7 @@ class TrackedLoop {
  public:
   using State = uc::DynamicStated;
   using Input = uc::Wrenchd;
-  struct Output {
-    Input command;
-    uc::Law law;
-    uc::LoopStatus status;
-  };
+  using Output = baselines::LoopOutput<Input>;
   explicit TrackedLoop(KinematicLoop loop) : loop_(std::move(loop)) {}
   void set_goal(const uc::Posed& goal) { loop_.set_goal(goal); }
   Output update(double t, const State& measured) {

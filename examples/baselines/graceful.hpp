@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "loop_output.hpp"
 #include "unicycle_control/control_loop.hpp"
 #include "unicycle_control/goal_frame.hpp"
 #include "unicycle_control/state.hpp"
@@ -96,11 +97,7 @@ class GracefulLoop {
  public:
   using State = uc::Posed;
   using Input = uc::Velocityd;
-  struct Output {
-    Input command;
-    uc::Law law;  // not a switched controller: always reported as kInvariant
-    uc::LoopStatus status;
-  };
+  using Output = baselines::LoopOutput<Input>;
 
   explicit GracefulLoop(const GracefulParams& params = {}) : params_(params) {}
 

@@ -9,6 +9,7 @@
 
 #include <cmath>
 
+#include "loop_output.hpp"
 #include "unicycle_control/control_loop.hpp"
 #include "unicycle_control/goal_frame.hpp"
 #include "unicycle_control/input_limits.hpp"
@@ -62,11 +63,7 @@ class PolarLoop {
  public:
   using State = uc::Posed;
   using Input = uc::Velocityd;
-  struct Output {
-    Input command;
-    uc::Law law;  // not a switched controller: always reported as kInvariant
-    uc::LoopStatus status;
-  };
+  using Output = baselines::LoopOutput<Input>;
 
   explicit PolarLoop(const PolarParams& params = {}) : params_(params) {}
 
