@@ -34,6 +34,7 @@ constexpr double kStartRadius = 10.0;   // starts uniform over the disc of this 
 constexpr double kHeldPosition = 0.03;  // held: within 3 cm and 3 degrees over the last 10 s
 constexpr double kHeldHeading = 3 * kPi / 180;
 constexpr double kHeldWindow = 10.0;
+constexpr int kSettleUpdates = 3;  // practical: the goal latches after 3 updates within tolerance
 constexpr double kTrackingGain = 200.0;  // F = 200 (v_ref - v), N = 200 (w_ref - w): Table 1
 const uc::VelocityLimitsd kReferenceLimits{1.0, 2.0, uc::LimitMode::kPreserveDirection};
 
@@ -54,6 +55,7 @@ struct Options {
   double limit_a = 0, limit_b = 0;  // 0: the robot's default limits below
   double noise_xy = 0, noise_theta_deg = 0;
   long delay = 0;
+  double mass_factor = 1, inertia_factor = 1;  // the controller's m and I over the robot's
   unsigned threads = std::max(1U, std::thread::hardware_concurrency());
   long shard = 0, shards = 1;
   std::string summary, csv, paths;
@@ -198,6 +200,17 @@ Outcome run_controller(const Options& o, const std::string& name, long index,
       uc::ControlLoop<uc::KinematicControllerd> loop;
       return run_one(o, model, loop, start, index, limit, path);
     }
+    if (name == "practical") {
+      uc::KinematicRobotd robot;
+      robot.max_speed = o.limit_a;
+      robot.max_turn_rate = o.limit_b;
+      robot.control_period = 1.0 / o.rate;
+      uc::ControlLoopParamsd lp;
+      lp.stop_at_goal = true;
+      lp.settle_updates = kSettleUpdates;
+      uc::ControlLoop<uc::PracticalKinematicControllerd> loop(uc::tune_practical(robot), lp);
+      return run_one(o, model, loop, start, index, limit, path);
+    }
     if (name == "graceful") {
       baselines::GracefulParams p;
       p.v_linear_max = o.limit_a;
@@ -220,7 +233,25 @@ Outcome run_controller(const Options& o, const std::string& name, long index,
   const uc::WrenchLimitsd limits{o.limit_a, o.limit_b, uc::LimitMode::kClamp};
   const auto limit = [&](const uc::Wrenchd& c) { return uc::limit(c, limits); };
   if (name == "paper") {
-    uc::ControlLoop<uc::DynamicControllerd> loop;
+    uc::DynamicControllerParamsd p;
+    p.model.mass *= o.mass_factor;
+    p.model.inertia *= o.inertia_factor;
+    uc::ControlLoop<uc::DynamicControllerd> loop(p);
+    return run_one(o, model, loop, start, index, limit, path);
+  }
+  if (name == "practical") {
+    uc::DynamicRobotd robot;  // speeds as on the kinematic robot
+    robot.model.mass *= o.mass_factor;
+    robot.model.inertia *= o.inertia_factor;
+    robot.max_force = o.limit_a;
+    robot.max_torque = o.limit_b;
+    robot.max_speed = kReferenceLimits.max_speed;
+    robot.max_turn_rate = kReferenceLimits.max_turn_rate;
+    robot.control_period = 1.0 / o.rate;
+    uc::ControlLoopParamsd lp;
+    lp.stop_at_goal = true;
+    lp.settle_updates = kSettleUpdates;
+    uc::ControlLoop<uc::PracticalDynamicControllerd> loop(uc::tune_practical(robot), lp);
     return run_one(o, model, loop, start, index, limit, path);
   }
   if (name == "paper-tracked") {
@@ -287,9 +318,10 @@ Options parse(int argc, char** argv) {
       ->check(CLI::IsMember({"kinematic", "dynamic"}))
       ->capture_default_str();
   std::string controllers;
-  app.add_option("--controllers", controllers,
-                 "comma-separated: paper, paper-tracked (dynamic robot), graceful, polar "
-                 "(default: all for the robot)");
+  app.add_option(
+      "--controllers", controllers,
+      "comma-separated: practical, paper, paper-tracked (dynamic robot), graceful, polar "
+      "(default: all for the robot)");
   double samples = 1000, seed = 1, threads = o.threads, delay = 0;
   app.add_option("--samples", samples, "start poses")
       ->check(cli::whole_number(1, 1e8))
@@ -328,6 +360,18 @@ Options parse(int argc, char** argv) {
          },
          "measurement noise: sigma of x, y [m] and of theta [deg] (default: 0,0)")
       ->type_name("SXY,STH");
+  app.add_option_function<std::string>(
+         "--model-error",
+         [&o](const std::string& text) {
+           const std::vector<double> v = cli::parse_list("--model-error", text, 2);
+           if (!(v[0] > 0) || !(v[1] > 0))
+             throw CLI::ValidationError("--model-error", "must be > 0, got " + text);
+           o.mass_factor = v[0];
+           o.inertia_factor = v[1];
+         },
+         "dynamic robot: the controllers' m and I are the robot's times these factors "
+         "(default: 1,1)")
+      ->type_name("FM,FI");
   app.add_option("--delay", delay, "commands applied this many control periods late")
       ->check(cli::whole_number(0, 1000))
       ->type_name("K")
@@ -356,8 +400,9 @@ Options parse(int argc, char** argv) {
     o.limit_b = o.dynamic ? 20 : 2;
   }
   const std::vector<std::string> known =
-      o.dynamic ? std::vector<std::string>{"paper", "paper-tracked", "graceful", "polar"}
-                : std::vector<std::string>{"paper", "graceful", "polar"};
+      o.dynamic
+          ? std::vector<std::string>{"practical", "paper", "paper-tracked", "graceful", "polar"}
+          : std::vector<std::string>{"practical", "paper", "graceful", "polar"};
   if (controllers.empty()) {
     o.controllers = known;
   } else {

@@ -29,8 +29,9 @@ def main():
     compare, sweep, work = sys.argv[1:4]
     os.makedirs(work, exist_ok=True)
     path = lambda name: os.path.join(work, name)
-    for robot, controllers in (("kinematic", ["paper", "graceful", "polar"]),
-                               ("dynamic", ["paper", "paper-tracked", "graceful", "polar"])):
+    for robot, controllers in (("kinematic", ["practical", "paper", "graceful", "polar"]),
+                               ("dynamic", ["practical", "paper", "paper-tracked", "graceful",
+                                            "polar"])):
         summary, runs = path(f"{robot}-summary.csv"), path(f"{robot}-runs.csv")
         paths = path(f"{robot}-paths.csv")
         r = run(compare, "--robot", robot, "--samples", "24", "--duration", "20", "--threads", "2",

@@ -10,6 +10,7 @@
 
 #include "unicycle_control/detail/aliases.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 
@@ -59,18 +60,50 @@ struct GoalTolerance {
   }
 };
 
+/// @brief Bounds on a run beyond which ControlLoop stops the robot and reports
+/// LoopStatus::kSafetyStop, whatever the controller: a wrong model, a reversed actuator or a
+/// controller driven outside what it was tuned for then ends in a stop, not a drive to infinity.
+template <typename Scalar>
+struct SafetyGuard {
+  /// Distance to the goal, over max(distance at the start, 1 m) [-], > 0.
+  Scalar max_distance_ratio = Scalar(3);
+  /// |θ − θ at the start| [rad], > 0, counted continuously (turns add up): 2 turns.
+  Scalar max_heading_change = Scalar(4 * EIGEN_PI);
+
+  /// @throws InvalidParameter naming the first invalid field.
+  void validate() const {
+    detail::require_positive("SafetyGuard::max_distance_ratio", max_distance_ratio);
+    detail::require_positive("SafetyGuard::max_heading_change", max_heading_change);
+  }
+};
+
 /// @brief Behaviour of a ControlLoop beyond the controller's own parameters (the η switch's
 /// hysteresis is the controller's: `eta_hysteresis` in its Params).
 template <typename Scalar>
 struct ControlLoopParams {
   GoalTolerance<Scalar> tolerance;  ///< when the goal counts as reached
-  /// Once the goal is reached, command zero until reset() or set_goal(). Off by default: the
-  /// law's command is already small there, and a zero wrench lets a dynamic robot coast (the
-  /// model has no friction); turn it on for a kinematic base, or one that brakes when idle.
+  /// Once the goal is reached, command the controller's stop() until reset() or set_goal(): zero
+  /// for the paper's controllers, braking for the practical dynamic one. Off by default: the
+  /// paper's law's command is already small there, and a zero wrench lets a dynamic robot coast
+  /// (the model has no friction).
   bool stop_at_goal = false;
+  /// Consecutive updates within tolerance before the goal counts as reached, ≥ 1. 1 (default):
+  /// the first. More keeps measurement noise from latching stop_at_goal while the true pose is
+  /// still outside the tolerance.
+  int settle_updates = 1;
+  /// Off (default) or the bounds of the safety guard; once tripped, the loop commands the
+  /// controller's stop() until reset() or set_goal().
+  std::optional<SafetyGuard<Scalar>> safety;
 
   /// @throws InvalidParameter naming the first invalid field.
-  void validate() const { tolerance.validate(); }
+  void validate() const {
+    tolerance.validate();
+    if (settle_updates < 1) {
+      throw InvalidParameter("ControlLoopParams::settle_updates",
+                             detail::format_value(settle_updates), "must be >= 1");
+    }
+    if (safety) safety->validate();
+  }
 };
 
 /// @brief A switched controller (KinematicController, DynamicController or
@@ -115,10 +148,13 @@ class ControlLoop {
     return true;
   }
 
-  /// @brief Forgets the active law, switches, heading history, goal-reached latch and command.
+  /// @brief Forgets the active law, switches, heading history, goal-reached and safety latches
+  /// and the command.
   void reset() noexcept {
     started_ = false;
     reached_ = false;
+    tripped_ = false;
+    within_count_ = 0;
     law_ = Law::kSingularity;
     status_ = LoopStatus::kRunning;
     command_.setZero();
@@ -135,18 +171,39 @@ class ControlLoop {
     State relative = goal_.relative(measured);  // goal heading's sin/cos computed at set_goal
     const Scalar theta = measured[state_index::kTheta];
     if (!started_) {
-      heading_ = relative[state_index::kTheta];  // wrapped by to_goal_frame
+      heading_ = controller_.start_heading(relative);  // θ wrapped by to_goal_frame, or + 2πk
     } else {
       heading_ += wrap_angle(Scalar(theta - last_theta_));
     }
     last_theta_ = theta;
     relative[state_index::kTheta] = heading_;
+    if (!started_) {
+      using std::hypot;
+      using std::max;
+      start_heading_ = heading_;
+      start_scale_ =
+          max(Scalar(1), Scalar(hypot(relative[state_index::kX], relative[state_index::kY])));
+    }
+    if (params_.safety && !tripped_) {
+      using std::abs;
+      using std::hypot;
+      const Scalar distance = hypot(relative[state_index::kX], relative[state_index::kY]);
+      tripped_ = !(distance <= params_.safety->max_distance_ratio * start_scale_) ||
+                 !(abs(heading_ - start_heading_) <= params_.safety->max_heading_change);
+    }
+    if (tripped_) {
+      started_ = true;
+      command_ = controller_.stop(relative);
+      status_ = LoopStatus::kSafetyStop;
+      return {command_, law_, status_};
+    }
 
     const bool within = params_.tolerance.contains(relative);
-    reached_ = reached_ || within;
+    within_count_ = within ? std::min(within_count_ + 1, params_.settle_updates) : 0;
+    reached_ = reached_ || within_count_ >= params_.settle_updates;
     if (reached_ && params_.stop_at_goal) {
       started_ = true;
-      command_.setZero();
+      command_ = controller_.stop(relative);
       status_ = LoopStatus::kGoalReached;
       return {command_, law_, status_};
     }
@@ -169,6 +226,8 @@ class ControlLoop {
   LoopStatus status() const noexcept { return status_; }
   /// @brief Whether the goal has been within tolerance at some update since the last reset.
   bool goal_reached() const noexcept { return reached_; }
+  /// @brief Whether the safety guard has stopped the run since the last reset.
+  bool safety_stopped() const noexcept { return tripped_; }
   /// @brief Law switches since the last reset (the first law chosen is not a switch).
   long switch_count() const noexcept { return log_.count(); }
   /// @brief Times of the most recent switches.
@@ -192,15 +251,20 @@ class ControlLoop {
   GoalFrame<Scalar> goal_;
   bool started_ = false;
   bool reached_ = false;
+  bool tripped_ = false;  // the safety guard stopped the run
+  int within_count_ = 0;  // consecutive updates within tolerance, up to settle_updates
   Law law_ = Law::kSingularity;
   LoopStatus status_ = LoopStatus::kRunning;
   Input command_ = Input::Zero();
   Scalar heading_ = Scalar(0);
   Scalar last_theta_ = Scalar(0);
+  Scalar start_heading_ = Scalar(0);  // for the safety guard
+  Scalar start_scale_ = Scalar(1);    // max(start distance, 1 m)
   SwitchLog<Scalar> log_;
 };
 
 UNICYCLE_CONTROL_SCALAR_ALIASES(GoalTolerance);
+UNICYCLE_CONTROL_SCALAR_ALIASES(SafetyGuard);
 UNICYCLE_CONTROL_SCALAR_ALIASES(ControlLoopParams);
 
 }  // namespace unicycle_control

@@ -35,7 +35,9 @@ struct DynamicControllerParams
 /// @brief The dynamic unicycle (1) seen by a switched controller: ρ from (3) with ẋ1 = ω,
 /// ẋ2 = v − ω z3, laws (8)/(9), (F, N) from the inverse input transform of (5).
 template <typename ScalarType>
-struct DynamicControllerSpec {
+struct DynamicControllerSpec
+    : PaperSpecDefaults<ScalarType, DynamicState<ScalarType>, Wrench<ScalarType>,
+                        DynamicControllerParams<ScalarType>> {
   using Scalar = ScalarType;
   using State = DynamicState<Scalar>;
   using Input = Wrench<Scalar>;

@@ -31,7 +31,9 @@ struct KinematicControllerParams
 /// @brief The kinematic unicycle (1a) seen by a switched controller: x from (3), laws (6)/(7),
 /// (v, ω) from the inverse input transform of (4).
 template <typename ScalarType>
-struct KinematicControllerSpec {
+struct KinematicControllerSpec
+    : PaperSpecDefaults<ScalarType, Pose<ScalarType>, Velocity<ScalarType>,
+                        KinematicControllerParams<ScalarType>> {
   using Scalar = ScalarType;
   using State = Pose<Scalar>;
   using Input = Velocity<Scalar>;

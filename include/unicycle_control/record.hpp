@@ -12,6 +12,7 @@ enum class LoopStatus {
   kRunning,             ///< a law's command is out
   kGoalReached,         ///< within tolerance now (or stopped there, with stop_at_goal)
   kInvalidMeasurement,  ///< the measurement or time was not finite: command zero
+  kSafetyStop,          ///< the safety guard tripped: the controller's stop() until reset()
 };
 
 /// @brief The most samples a recorded run (simulate(), simulate_sampled()) holds: 1e8, about

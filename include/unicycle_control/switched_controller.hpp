@@ -29,6 +29,27 @@ struct SwitchedGains {
   Scalar eta_hysteresis = Scalar(0);
 };
 
+/// @brief The paper's choice for each part of a Spec that the practical mode changes: the η rule
+/// of Section III-A, θ as given, and no notion of holding still (a zero command). The paper's
+/// Specs inherit these.
+template <typename Scalar, typename State, typename Input, typename Params>
+struct PaperSpecDefaults {
+  /// @brief The memoryless rule on |η| with the given threshold (η̄, or η̄ + h).
+  template <typename Coordinates>
+  UNICYCLE_CONTROL_INLINE static Law select_law(const Coordinates& x, const Scalar& threshold,
+                                                const Params& /*params*/) noexcept {
+    return unicycle_control::select_law(x, threshold);
+  }
+  /// @brief Zero: the robot coasts if it is moving.
+  static Input stop(const State& /*state*/, const Params& /*params*/) noexcept {
+    return Input::Zero();
+  }
+  /// @brief θ as given.
+  static Scalar start_heading(const State& state, const Params& /*params*/) noexcept {
+    return state[state_index::kTheta];
+  }
+};
+
 /// @brief A switched controller of the paper's construction, for the robot described by @p Spec.
 ///
 /// @p Spec provides the types `Scalar`, `State`, `Input`, `Params`, `Limits`, `Coordinates`
@@ -36,7 +57,12 @@ struct SwitchedGains {
 /// - `static const auto& switched(const Params&)`: where the gains, η̄ and hysteresis are;
 /// - `static Coordinates coordinates(const PowerForm&, const State&)`: eq. (3) (and ẋ1, ẋ2);
 /// - `static Input input(const PowerForm&, const State&, const IntegratorInput&, const Params&)`:
-///   the inverse input transform of (4) or (5), and whatever follows it (velocity tracking).
+///   the inverse input transform of (4) or (5), and whatever follows it (velocity tracking);
+/// - `static Law select_law(const Coordinates&, const Scalar& threshold, const Params&)`: the
+///   switch; `static Input stop(const State&, const Params&)`: the command that holds the robot
+///   where it is (ControlLoop's stop_at_goal and safety stop); `static Scalar start_heading(const
+///   State&, const Params&)`: the representation of θ a run starts from. PaperSpecDefaults has the
+///   paper's.
 /// Params are validated once, in the constructor, and stored once.
 template <typename ControllerSpec>
 class SwitchedController {
@@ -90,8 +116,19 @@ class SwitchedController {
 
   /// @brief The law the memoryless η rule selects at @p state.
   Law select_law(const State& state) const noexcept {
-    return unicycle_control::select_law(Spec::coordinates(to_power_form(state), state),
-                                        switched().eta_bar);
+    return Spec::select_law(Spec::coordinates(to_power_form(state), state), switched().eta_bar,
+                            params_);
+  }
+
+  /// @brief The command that holds the robot where it is: zero, or braking where the spec
+  /// tracks velocities.
+  Input stop(const State& state) const noexcept { return Spec::stop(state, params_); }
+
+  /// @brief The heading θ + 2πk (k ∈ {−1, 0, 1}) a run from @p state should start from:
+  /// θ itself for the paper's controllers; the one with the smallest |η| in the practical mode
+  /// (ControlLoop asks once, when it starts).
+  Scalar start_heading(const State& state) const noexcept {
+    return Spec::start_heading(state, params_);
   }
 
   /// @brief The switched command compute(state).input.
@@ -121,7 +158,7 @@ class SwitchedController {
                                                           const Scalar& threshold) const noexcept {
     const PowerForm<Scalar> z = to_power_form(state, heading);
     const Coordinates x = Spec::coordinates(z, state);
-    const Law law = unicycle_control::select_law(x, threshold);
+    const Law law = Spec::select_law(x, threshold, params_);
     return {Spec::input(z, state, evaluate(law, x), params_), law};
   }
 

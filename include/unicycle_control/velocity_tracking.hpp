@@ -40,7 +40,9 @@ struct VelocityTrackingParams {
 /// @brief The dynamic unicycle seen by the tracked kinematic controller: the kinematic
 /// controller's x, laws and (v, ω) on the pose, then (F, N) from tracking that (v, ω).
 template <typename ScalarType>
-struct TrackedKinematicControllerSpec {
+struct TrackedKinematicControllerSpec
+    : PaperSpecDefaults<ScalarType, DynamicState<ScalarType>, Wrench<ScalarType>,
+                        VelocityTrackingParams<ScalarType>> {
   using Scalar = ScalarType;
   using State = DynamicState<Scalar>;
   using Input = Wrench<Scalar>;

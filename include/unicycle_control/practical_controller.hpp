@@ -1,0 +1,275 @@
+/// @file
+/// @brief The practical mode of the switched controllers, for limited, sampled robots: the
+/// invariant-manifold law (6) converges, the bounded escape law (escape_law.hpp) replaces the
+/// singularity law (7), and the command is scaled into the robot's limits along its direction,
+/// which keeps the path of the continuous-time closed loop (docs/derivations.md, section 10).
+/// On the dynamic robot the same (v, ω) is tracked with the model's m and I.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "unicycle_control/detail/aliases.hpp"
+#include "unicycle_control/detail/inline.hpp"
+#include "unicycle_control/detail/power_form_maps.hpp"
+#include "unicycle_control/detail/validation.hpp"
+#include "unicycle_control/dynamic_model_params.hpp"
+#include "unicycle_control/error.hpp"
+#include "unicycle_control/input_limits.hpp"
+#include "unicycle_control/practical_laws.hpp"
+#include "unicycle_control/singularity_measure.hpp"
+#include "unicycle_control/state.hpp"
+#include "unicycle_control/switched_controller.hpp"
+#include "unicycle_control/transforms.hpp"
+
+namespace unicycle_control {
+
+/// @brief Parameters of the practical kinematic controller. Defaults: what
+/// tune_practical_kinematic() returns for |v| ≤ 1 m/s, |ω| ≤ 2 rad/s at 100 Hz
+/// (practical_tuning.hpp).
+template <typename Scalar>
+struct PracticalKinematicParams {
+  /// Gains of law (6) and its noise floor; k2 > 2 k1 bounds the turning of (x1, x2) on the way
+  /// in (section 10).
+  FlooredInvariantGains<Scalar> invariant;
+  EscapeGains<Scalar> singularity;    ///< the singularity phase: the escape law's gains
+  Scalar eta_bar = Scalar(4);         ///< η̄ [-], > escape's eta_exit: where law (6) may act
+  Scalar eta_hysteresis = Scalar(2);  ///< h [-], ≥ 0: law (6) is left at |η| ≥ η̄ + h
+  Scalar max_speed = Scalar(1);       ///< |v| bound [m/s], > 0
+  Scalar max_turn_rate = Scalar(2);   ///< |ω| bound [rad/s], > 0
+
+  /// @throws InvalidParameter naming the first invalid field.
+  void validate() const {
+    invariant.validate();
+    singularity.validate();
+    detail::require_positive("PracticalKinematicParams::eta_bar", eta_bar);
+    detail::require_non_negative("PracticalKinematicParams::eta_hysteresis", eta_hysteresis);
+    if (!(singularity.eta_exit < eta_bar)) {
+      throw InvalidParameter(
+          "EscapeGains::eta_exit", detail::format_value(singularity.eta_exit),
+          "must be < PracticalKinematicParams::eta_bar = " + detail::format_value(eta_bar));
+    }
+    detail::require_positive("PracticalKinematicParams::max_speed", max_speed);
+    detail::require_positive("PracticalKinematicParams::max_turn_rate", max_turn_rate);
+  }
+};
+
+namespace detail {
+
+// (v, ω) of the practical kinematic law at z, scaled by one factor into the bounds.
+template <typename Scalar>
+UNICYCLE_CONTROL_INLINE Velocity<Scalar> practical_velocity(const PowerForm<Scalar>& z,
+                                                            const IntegratorInput<Scalar>& u,
+                                                            const Scalar& max_speed,
+                                                            const Scalar& max_turn_rate) noexcept {
+  return limit_pair(Eigen::Matrix<Scalar, 2, 1>(velocity_from_integrator_input(z, u)), max_speed,
+                    max_turn_rate, LimitMode::kPreserveDirection);
+}
+
+// θ itself if it starts in the invariant region (|η| < η̄); else θ + 2πk, k ∈ {−1, 0, 1} with
+// |θ + 2πk| ≤ 3π/2 (at most three quarters of a turn more) that starts in it, the one with the
+// smaller |η|; θ if none does. x2 does not
+// depend on k, x1 = θ + 2πk and x3 = −2 z3 + x1 x2: a robot facing away from the goal's heading
+// often starts inside the invariant region by turning the other way round (section 10).
+template <typename Scalar>
+Scalar practical_start_heading(const Pose<Scalar>& pose, const Scalar& eta_bar) noexcept {
+  using std::abs;
+  const Scalar theta = pose[state_index::kTheta];
+  const Scalar pi = Scalar(EIGEN_PI);
+  Scalar best = theta;
+  Scalar best_eta = abs(singularity_measure(to_integrator(pose)));
+  if (best_eta < eta_bar) return theta;
+  for (const Scalar shift : {Scalar(2) * pi, Scalar(-2) * pi}) {
+    if (!(abs(theta + shift) <= Scalar(1.5) * pi)) continue;
+    Pose<Scalar> shifted = pose;
+    shifted[state_index::kTheta] = theta + shift;
+    const Scalar eta = abs(singularity_measure(to_integrator(shifted)));
+    if (eta < best_eta && eta < eta_bar) {
+      best_eta = eta;
+      best = theta + shift;
+    }
+  }
+  return best;
+}
+
+}  // namespace detail
+
+/// @brief The kinematic unicycle (1a) under the practical mode: x from (3), laws (6) and the
+/// escape law, (v, ω) from the inverse input transform of (4), scaled into the bounds.
+template <typename ScalarType>
+struct PracticalKinematicControllerSpec {
+  using Scalar = ScalarType;
+  using State = Pose<Scalar>;
+  using Input = Velocity<Scalar>;
+  using Params = PracticalKinematicParams<Scalar>;
+  using Limits = VelocityLimits<Scalar>;
+  using Coordinates = IntegratorState<Scalar>;
+  using InvariantLaw = FlooredInvariantLaw<Scalar>;
+  using SingularityLaw = EscapeLaw<Scalar>;
+
+  /// @brief Where the gains, η̄ and hysteresis are: the parameters themselves.
+  static const Params& switched(const Params& params) noexcept { return params; }
+  /// @brief As switched(const Params&), to set them.
+  static Params& switched(Params& params) noexcept { return params; }
+
+  UNICYCLE_CONTROL_INLINE static Coordinates coordinates(const PowerForm<Scalar>& z,
+                                                         const State& /*pose*/) noexcept {
+    return detail::integrator_from_power_form(z);
+  }
+
+  /// @brief The η switch with the noise floor.
+  UNICYCLE_CONTROL_INLINE static Law select_law(const Coordinates& x, const Scalar& threshold,
+                                                const Params& params) noexcept {
+    return select_law_floored(x, threshold, params.invariant.noise_floor);
+  }
+
+  UNICYCLE_CONTROL_INLINE static Input input(const PowerForm<Scalar>& z, const State& /*pose*/,
+                                             const IntegratorInput<Scalar>& u,
+                                             const Params& params) noexcept {
+    return detail::practical_velocity(z, u, params.max_speed, params.max_turn_rate);
+  }
+
+  /// @brief Standing still.
+  static Input stop(const State& /*pose*/, const Params& /*params*/) noexcept {
+    return Input::Zero();
+  }
+
+  /// @brief θ, or θ ± 2π where that starts with a smaller |η| outside the invariant region.
+  static Scalar start_heading(const State& pose, const Params& params) noexcept {
+    return detail::practical_start_heading(pose, params.eta_bar);
+  }
+};
+
+/// @brief Practical kinematic controller: bounded manoeuvres within |v|, |ω| bounds.
+template <typename Scalar>
+class PracticalKinematicController
+    : public SwitchedController<PracticalKinematicControllerSpec<Scalar>> {
+ public:
+  using SwitchedController<PracticalKinematicControllerSpec<Scalar>>::SwitchedController;
+};
+
+/// @brief Parameters of the practical dynamic controller: the practical kinematic law's (v, ω)
+/// as the reference, tracked with the controller's estimate of m and I. Defaults: what
+/// tune_practical_dynamic() returns for Table 1's m, I, |F|, |N| ≤ 20, at 100 Hz.
+template <typename Scalar>
+struct PracticalDynamicParams {
+  /// The reference: its gains, η̄ and the bounds on the reference (v, ω).
+  PracticalKinematicParams<Scalar> kinematic;
+  DynamicModelParams<Scalar> model;     ///< the controller's m [kg] and I [kg m²]
+  Scalar speed_bandwidth = Scalar(10);  ///< b_v [1/s], > 0: F = m b_v (v_ref − v)
+  Scalar turn_bandwidth = Scalar(10);   ///< b_ω [1/s], > 0: N = I b_ω (ω_ref − ω)
+  Scalar max_force = Scalar(20);        ///< |F| bound [N], > 0 (clamped)
+  Scalar max_torque = Scalar(20);       ///< |N| bound [N m], > 0 (clamped)
+  /// β [-], in (0, 1]: the reference speed and turn rate are kept low enough to stop at the goal
+  /// with β |F|/m and β |N|/I.
+  Scalar braking_fraction = Scalar(0.5);
+
+  /// @throws InvalidParameter naming the first invalid field.
+  void validate() const {
+    kinematic.validate();
+    model.validate();
+    detail::require_positive("PracticalDynamicParams::speed_bandwidth", speed_bandwidth);
+    detail::require_positive("PracticalDynamicParams::turn_bandwidth", turn_bandwidth);
+    detail::require_positive("PracticalDynamicParams::max_force", max_force);
+    detail::require_positive("PracticalDynamicParams::max_torque", max_torque);
+    detail::require_positive("PracticalDynamicParams::braking_fraction", braking_fraction);
+    if (!(braking_fraction <= Scalar(1))) {
+      throw InvalidParameter("PracticalDynamicParams::braking_fraction",
+                             detail::format_value(braking_fraction), "must be <= 1");
+    }
+  }
+};
+
+/// @brief The dynamic unicycle (1b) under the practical mode: the practical kinematic command
+/// on the pose, tracked by F = m b_v (v_ref − v), N = I b_ω (ω_ref − ω), clamped.
+template <typename ScalarType>
+struct PracticalDynamicControllerSpec {
+  using Scalar = ScalarType;
+  using State = DynamicState<Scalar>;
+  using Input = Wrench<Scalar>;
+  using Params = PracticalDynamicParams<Scalar>;
+  using Limits = WrenchLimits<Scalar>;
+  using Coordinates = IntegratorState<Scalar>;
+  using InvariantLaw = FlooredInvariantLaw<Scalar>;
+  using SingularityLaw = EscapeLaw<Scalar>;
+
+  /// @brief Where the gains, η̄ and hysteresis are: the reference's parameters.
+  static const PracticalKinematicParams<Scalar>& switched(const Params& params) noexcept {
+    return params.kinematic;
+  }
+  /// @brief As switched(const Params&), to set them.
+  static PracticalKinematicParams<Scalar>& switched(Params& params) noexcept {
+    return params.kinematic;
+  }
+
+  UNICYCLE_CONTROL_INLINE static Coordinates coordinates(const PowerForm<Scalar>& z,
+                                                         const State& /*state*/) noexcept {
+    return detail::integrator_from_power_form(z);
+  }
+
+  /// @brief The η switch with the noise floor.
+  UNICYCLE_CONTROL_INLINE static Law select_law(const Coordinates& x, const Scalar& threshold,
+                                                const Params& params) noexcept {
+    return select_law_floored(x, threshold, params.kinematic.invariant.noise_floor);
+  }
+
+  UNICYCLE_CONTROL_INLINE static Input input(const PowerForm<Scalar>& z, const State& state,
+                                             const IntegratorInput<Scalar>& u,
+                                             const Params& params) noexcept {
+    using std::abs;
+    using std::min;
+    using std::sqrt;
+    // Bounds that can still be braked to zero at the goal with a fraction of |F|/m, |N|/I:
+    // |v| ≤ √(2 a d), |ω| ≤ √(2 α |θ|). The scaling keeps the path (section 10).
+    const Scalar distance = sqrt(z[1] * z[1] + z[2] * z[2]);
+    const Scalar a = params.braking_fraction * params.max_force / params.model.mass;
+    const Scalar alpha = params.braking_fraction * params.max_torque / params.model.inertia;
+    const Scalar speed = min(params.kinematic.max_speed, sqrt(Scalar(2) * a * distance));
+    const Scalar turn = min(params.kinematic.max_turn_rate, sqrt(Scalar(2) * alpha * abs(z[0])));
+    const auto positive = [](const Scalar& bound) {
+      return bound > Scalar(0) ? bound : std::numeric_limits<Scalar>::min();
+    };
+    return track(state, detail::practical_velocity(z, u, positive(speed), positive(turn)), params);
+  }
+
+  /// @brief Braking to rest: the tracking of (v, ω) = 0.
+  static Input stop(const State& state, const Params& params) noexcept {
+    return track(state, Velocity<Scalar>::Zero(), params);
+  }
+
+  /// @brief As the kinematic spec's, on the pose.
+  static Scalar start_heading(const State& state, const Params& params) noexcept {
+    return detail::practical_start_heading(Pose<Scalar>(state.template head<3>()),
+                                           params.kinematic.eta_bar);
+  }
+
+ private:
+  UNICYCLE_CONTROL_INLINE static Input track(const State& state, const Velocity<Scalar>& reference,
+                                             const Params& params) noexcept {
+    const Scalar force = params.model.mass * params.speed_bandwidth *
+                         (reference[input_index::kLinear] - state[state_index::kV]);
+    const Scalar torque = params.model.inertia * params.turn_bandwidth *
+                          (reference[input_index::kAngular] - state[state_index::kOmega]);
+    return detail::limit_pair(Eigen::Matrix<Scalar, 2, 1>(force, torque), params.max_force,
+                              params.max_torque, LimitMode::kClamp);
+  }
+};
+
+/// @brief Practical dynamic controller: the practical kinematic command, tracked in force and
+/// torque within |F|, |N| bounds.
+template <typename Scalar>
+class PracticalDynamicController
+    : public SwitchedController<PracticalDynamicControllerSpec<Scalar>> {
+ public:
+  using SwitchedController<PracticalDynamicControllerSpec<Scalar>>::SwitchedController;
+};
+
+UNICYCLE_CONTROL_SCALAR_ALIASES(PracticalKinematicParams);
+UNICYCLE_CONTROL_SCALAR_ALIASES(PracticalKinematicControllerSpec);
+UNICYCLE_CONTROL_SCALAR_ALIASES(PracticalKinematicController);
+UNICYCLE_CONTROL_SCALAR_ALIASES(PracticalDynamicParams);
+UNICYCLE_CONTROL_SCALAR_ALIASES(PracticalDynamicControllerSpec);
+UNICYCLE_CONTROL_SCALAR_ALIASES(PracticalDynamicController);
+
+}  // namespace unicycle_control

@@ -1,0 +1,186 @@
+/// @file
+/// @brief The practical mode's laws on the nonholonomic integrator (4) (docs/derivations.md,
+/// section 10): law (6) with a noise floor, and the bounded escape law that replaces the
+/// singularity law (7).
+#pragma once
+
+#include <cmath>
+#include <limits>
+
+#include "unicycle_control/detail/aliases.hpp"
+#include "unicycle_control/detail/inline.hpp"
+#include "unicycle_control/detail/validation.hpp"
+#include "unicycle_control/kinematic_laws.hpp"
+#include "unicycle_control/state.hpp"
+
+namespace unicycle_control {
+
+/// @brief Gains of law (6) with a noise floor.
+template <typename Scalar>
+struct FlooredInvariantGains {
+  Scalar k1 = Scalar(2);  ///< k1 [1/s], > 0: decay rate of r = √(x1² + x2²)
+  Scalar k2 = Scalar(6);  ///< k2 [1/s], > 0: decay rate of x3 (where r ≫ r_f)
+  /// r_f [-], ≥ 0: the singular term is x3 / (r² + r_f²), and the η switch compares |x3| with
+  /// η̄ √(r² + r_f²). Measurement noise of that size in (x1, x2) then moves the command little
+  /// and no longer looks like D∞. 0 is law (6) and the paper's switch.
+  Scalar noise_floor = Scalar(0.1);
+
+  /// @throws InvalidParameter if k1 or k2 is non-finite or not positive, or r_f negative.
+  void validate() const {
+    detail::require_positive("FlooredInvariantGains::k1", k1);
+    detail::require_positive("FlooredInvariantGains::k2", k2);
+    detail::require_non_negative("FlooredInvariantGains::noise_floor", noise_floor);
+  }
+};
+
+/// @brief Law (6) with the singular term x3 / r² replaced by x3 / (r² + r_f²):
+/// u1 = −k1 x1 + k2 q x2, u2 = −k1 x2 − k2 q x1, q = x3 / (r² + r_f²).
+///
+/// Closed loop with (4): ṙ = −k1 r exactly as for (6), ẋ3 = −k2 x3 r² / (r² + r_f²): the same
+/// exponential decay where r ≫ r_f, slower inside the floor, where noise dominates anyway.
+/// V = ½|x|² still has V̇ = −k1 r² − k2 x3² r² / (r² + r_f²) ≤ 0.
+template <typename Scalar>
+class FlooredInvariantLaw {
+ public:
+  using State = IntegratorState<Scalar>;
+  using Input = IntegratorInput<Scalar>;
+  using Gains = FlooredInvariantGains<Scalar>;
+
+  /// @throws InvalidParameter if @p gains is invalid.
+  explicit FlooredInvariantLaw(const Gains& gains = {}) : gains_(detail::validated(gains)) {}
+
+  /// @param x (x1, x2, x3)
+  /// @return (u1, u2)
+  UNICYCLE_CONTROL_INLINE Input operator()(const State& x) const noexcept {
+    return evaluate(gains_, x);
+  }
+
+  /// @brief The law with @p gains that the caller has validated.
+  UNICYCLE_CONTROL_INLINE static Input evaluate(const Gains& gains, const State& x) noexcept {
+    const Scalar floor2 = gains.noise_floor * gains.noise_floor;
+    if (!(floor2 >= std::numeric_limits<Scalar>::min())) {
+      return KinematicInvariantLaw<Scalar>::evaluate({gains.k1, gains.k2}, x);
+    }
+    const Scalar denominator = x[0] * x[0] + x[1] * x[1] + floor2;
+    const Scalar t1 = x[2] * (x[0] / denominator);  // |x_i| / (r² + r_f²) ≤ 1 / (2 r_f)
+    const Scalar t2 = x[2] * (x[1] / denominator);
+    return Input(-gains.k1 * x[0] + gains.k2 * t2, -gains.k1 * x[1] - gains.k2 * t1);
+  }
+
+  const Gains& gains() const noexcept { return gains_; }
+
+ private:
+  Gains gains_;
+};
+
+/// @brief The η switch with a noise floor: the escape law on |x3| ≥ threshold √(r² + r_f²),
+/// x3 ≠ 0; law (6) elsewhere (with r_f = 0, select_law() of singularity_measure.hpp).
+template <typename Scalar>
+UNICYCLE_CONTROL_INLINE Law select_law_floored(const IntegratorState<Scalar>& x,
+                                               const Scalar& threshold,
+                                               const Scalar& noise_floor) noexcept {
+  using std::abs;
+  using std::sqrt;
+  const Scalar x3 = x[2];
+  const Scalar r = sqrt(x[0] * x[0] + x[1] * x[1] + noise_floor * noise_floor);
+  return (x3 != Scalar(0) && abs(x3) >= threshold * r) ? Law::kSingularity : Law::kInvariant;
+}
+
+/// @brief Gains of the escape law.
+template <typename Scalar>
+struct EscapeGains {
+  Scalar rate = Scalar(6);  ///< k_e [1/s], > 0: rate of approach to the exit point
+  /// η_e [-], > 0: |η| at the exit point; the controller checks η_e < η̄, so the invariant law
+  /// takes over before the exit point is reached.
+  Scalar eta_exit = Scalar(2);
+  /// a_max [rad], > 0: the most the exit point turns the robot (|x1| there); the rest of the
+  /// distance from D∞ is put in x2, so far-away lateral starts do not wind.
+  Scalar max_heading_change = Scalar(EIGEN_PI / 2);
+
+  /// @throws InvalidParameter if a field is non-finite or not positive.
+  void validate() const {
+    detail::require_positive("EscapeGains::rate", rate);
+    detail::require_positive("EscapeGains::eta_exit", eta_exit);
+    detail::require_positive("EscapeGains::max_heading_change", max_heading_change);
+  }
+};
+
+/// @brief Escape law: r = |(x1, x2)| grows to ρ = |x3| / η_e while |x3| never grows.
+///
+/// Law (7) pushes r up exponentially and, through its constant term, moves x3 as well; on a
+/// limited, sampled robot that overshoots by turns and metres. Here, with x̂ = (x1, x2)/r and
+/// x̂⊥ = (−x2, x1)/r: u = k_e (ρ − r) x̂ + β x̂⊥, so ṙ = k_e (ρ − r) > 0 and ẋ3 = r β, where β
+/// turns x̂ towards the exit point p = σ (a, sgn(x3) b) (a = min(ρ/√2, a_max), b = √(ρ² − a²),
+/// σ = ±1 the side that turning so reaches) only when that shrinks |x3| (0 otherwise). So |η| falls
+/// strictly and crosses η̄ > η_e at r ≤ |x3(0)| / η̄: bounded, unlike (7). At p, x1 x2 has the
+/// sign of x3, so the lateral offset z3 = (x1 x2 − x3)/2 is smaller than at the start. On D∞,
+/// u = k_e p. Finite for every finite input, and nonzero on D∞.
+template <typename Scalar>
+class EscapeLaw {
+ public:
+  using State = IntegratorState<Scalar>;
+  using Input = IntegratorInput<Scalar>;
+  using Gains = EscapeGains<Scalar>;
+
+  /// @throws InvalidParameter if @p gains is invalid.
+  explicit EscapeLaw(const Gains& gains = {}) : gains_(detail::validated(gains)) {}
+
+  /// @param x (x1, x2, x3)
+  /// @return (u1, u2)
+  UNICYCLE_CONTROL_INLINE Input operator()(const State& x) const noexcept {
+    return evaluate(gains_, x);
+  }
+
+  /// @brief The exit point p for @p x (both coordinates finite).
+  UNICYCLE_CONTROL_INLINE static Eigen::Matrix<Scalar, 2, 1> exit_point(const Gains& gains,
+                                                                        const State& x) noexcept {
+    using std::abs;
+    using std::min;
+    using std::sqrt;
+    // ρ capped where it would overflow; |x| is then far beyond anything a robot reaches.
+    const Scalar big = sqrt(std::numeric_limits<Scalar>::max()) / Scalar(4);
+    const Scalar rho = min(abs(x[2]) / gains.eta_exit, big);
+    const Scalar a = min(rho / sqrt(Scalar(2)), gains.max_heading_change);
+    const Scalar b = sqrt((rho - a) * (rho + a));
+    const Scalar p2 = x[2] < Scalar(0) ? -b : b;
+    // σ: the side reached by turning x̂ the way that shrinks |x3| (ẋ3 = x1 u2 − x2 u1); when x̂
+    // points along ±p already, the nearer side.
+    const Scalar turn = (x[0] * p2 - x[1] * a) * x[2];
+    const Scalar sigma = turn > Scalar(0) ? Scalar(-1)
+                         : turn < Scalar(0)
+                             ? Scalar(1)
+                             : (x[0] * a + x[1] * p2 < Scalar(0) ? Scalar(-1) : Scalar(1));
+    return {sigma * a, sigma * p2};
+  }
+
+  /// @brief The law with @p gains that the caller has validated.
+  UNICYCLE_CONTROL_INLINE static Input evaluate(const Gains& gains, const State& x) noexcept {
+    using std::abs;
+    using std::min;
+    using std::sqrt;
+    const Eigen::Matrix<Scalar, 2, 1> p = exit_point(gains, x);
+    const Scalar r2 = x[0] * x[0] + x[1] * x[1];
+    if (!(r2 >= std::numeric_limits<Scalar>::min())) {
+      return Input(gains.rate * p[0], gains.rate * p[1]);  // on D∞: straight to p
+    }
+    const Scalar r = sqrt(r2);
+    const Scalar rho = sqrt(p[0] * p[0] + p[1] * p[1]);
+    // Radial: r grows to ρ. Across: towards p, only where that shrinks |x3| (ẋ3 = r β).
+    const Scalar alpha = gains.rate * (rho - r);
+    const Scalar cross = (x[0] * p[1] - x[1] * p[0]) / r;
+    const Scalar beta = (cross < Scalar(0)) == (x[2] > Scalar(0)) ? gains.rate * cross : Scalar(0);
+    return Input((alpha * x[0] - beta * x[1]) / r, (alpha * x[1] + beta * x[0]) / r);
+  }
+
+  const Gains& gains() const noexcept { return gains_; }
+
+ private:
+  Gains gains_;
+};
+
+UNICYCLE_CONTROL_SCALAR_ALIASES(FlooredInvariantGains);
+UNICYCLE_CONTROL_SCALAR_ALIASES(FlooredInvariantLaw);
+UNICYCLE_CONTROL_SCALAR_ALIASES(EscapeGains);
+UNICYCLE_CONTROL_SCALAR_ALIASES(EscapeLaw);
+
+}  // namespace unicycle_control

@@ -1,0 +1,115 @@
+/// @file
+/// @brief Gains and η̄ of the practical mode from what a user knows about the robot: its limits,
+/// mass and inertia, and the control period (docs/derivations.md, section 10.5).
+#pragma once
+
+#include <algorithm>
+
+#include "unicycle_control/detail/aliases.hpp"
+#include "unicycle_control/detail/validation.hpp"
+#include "unicycle_control/dynamic_model_params.hpp"
+#include "unicycle_control/practical_controller.hpp"
+
+namespace unicycle_control {
+
+/// @brief A kinematic robot: velocity bounds and the control period.
+template <typename Scalar>
+struct KinematicRobot {
+  Scalar max_speed = Scalar(1);          ///< |v| bound [m/s], > 0
+  Scalar max_turn_rate = Scalar(2);      ///< |ω| bound [rad/s], > 0
+  Scalar control_period = Scalar(0.01);  ///< T [s], > 0
+
+  /// @throws InvalidParameter naming the first invalid field.
+  void validate() const {
+    detail::require_positive("KinematicRobot::max_speed", max_speed);
+    detail::require_positive("KinematicRobot::max_turn_rate", max_turn_rate);
+    detail::require_positive("KinematicRobot::control_period", control_period);
+  }
+};
+
+/// @brief A dynamic robot: m, I, force and torque bounds, the speeds it should keep to, and the
+/// control period. Defaults: Table 1's m and I, |F|, |N| ≤ 20.
+template <typename Scalar>
+struct DynamicRobot {
+  DynamicModelParams<Scalar> model;      ///< m [kg], I [kg m²]
+  Scalar max_force = Scalar(20);         ///< |F| bound [N], > 0
+  Scalar max_torque = Scalar(20);        ///< |N| bound [N m], > 0
+  Scalar max_speed = Scalar(1);          ///< |v| to keep to [m/s], > 0
+  Scalar max_turn_rate = Scalar(2);      ///< |ω| to keep to [rad/s], > 0
+  Scalar control_period = Scalar(0.01);  ///< T [s], > 0
+
+  /// @throws InvalidParameter naming the first invalid field.
+  void validate() const {
+    model.validate();
+    detail::require_positive("DynamicRobot::max_force", max_force);
+    detail::require_positive("DynamicRobot::max_torque", max_torque);
+    detail::require_positive("DynamicRobot::max_speed", max_speed);
+    detail::require_positive("DynamicRobot::max_turn_rate", max_turn_rate);
+    detail::require_positive("DynamicRobot::control_period", control_period);
+  }
+};
+
+/// @brief The sampling bound on the gains: k T ≤ kMaxGainPeriod for every rate k of the loop
+/// (k2 of law (6), the escape rate, the tracking bandwidths), so one period changes the state
+/// by at most half its error, with a one-period delay as well.
+inline constexpr double kMaxGainPeriod = 0.5;
+
+/// @brief The practical kinematic controller's parameters for @p robot.
+///
+/// k1 = min(ω_max, kMaxGainPeriod / (3 T)): a heading error of 1 rad asks for the full turn
+/// rate; k2 = 3 k1 (> 2 k1: bounded turning, > k1: Prop. 3.2's invariance); escape rate k2;
+/// η̄ = 4, η_e = 2, h = 2 (η̄ trades the escape's detour against the time law (6) needs to bring
+/// |η| down; section 10.5); noise floor 0.1; the bounds are the robot's.
+/// @throws InvalidParameter naming the first invalid field of @p robot.
+template <typename Scalar>
+PracticalKinematicParams<Scalar> tune_practical(const KinematicRobot<Scalar>& robot) {
+  using std::min;
+  robot.validate();
+  PracticalKinematicParams<Scalar> p;
+  const Scalar k1 =
+      min(robot.max_turn_rate, Scalar(kMaxGainPeriod) / (Scalar(3) * robot.control_period));
+  p.invariant.k1 = k1;
+  p.invariant.k2 = Scalar(3) * k1;
+  p.invariant.noise_floor = Scalar(0.1);
+  p.singularity.rate = Scalar(3) * k1;
+  p.singularity.eta_exit = Scalar(2);
+  p.eta_bar = Scalar(4);
+  p.eta_hysteresis = Scalar(2);
+  p.max_speed = robot.max_speed;
+  p.max_turn_rate = robot.max_turn_rate;
+  p.validate();
+  return p;
+}
+
+/// @brief The practical dynamic controller's parameters for @p robot.
+///
+/// The reference is tune_practical() of the kinematic robot with the same speeds and period;
+/// the tracking bandwidths are b = min(5 k1, kMaxGainPeriod / T), five times the reference's
+/// slowest rate; braking at half of |F|/m and |N|/I; the model and bounds are the robot's.
+/// @throws InvalidParameter naming the first invalid field of @p robot.
+template <typename Scalar>
+PracticalDynamicParams<Scalar> tune_practical(const DynamicRobot<Scalar>& robot) {
+  using std::min;
+  robot.validate();
+  PracticalDynamicParams<Scalar> p;
+  KinematicRobot<Scalar> reference;
+  reference.max_speed = robot.max_speed;
+  reference.max_turn_rate = robot.max_turn_rate;
+  reference.control_period = robot.control_period;
+  p.kinematic = tune_practical(reference);
+  p.model = robot.model;
+  const Scalar bandwidth =
+      min(Scalar(5) * p.kinematic.invariant.k1, Scalar(kMaxGainPeriod) / robot.control_period);
+  p.speed_bandwidth = bandwidth;
+  p.turn_bandwidth = bandwidth;
+  p.max_force = robot.max_force;
+  p.max_torque = robot.max_torque;
+  p.braking_fraction = Scalar(0.5);
+  p.validate();
+  return p;
+}
+
+UNICYCLE_CONTROL_SCALAR_ALIASES(KinematicRobot);
+UNICYCLE_CONTROL_SCALAR_ALIASES(DynamicRobot);
+
+}  // namespace unicycle_control

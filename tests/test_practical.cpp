@@ -1,0 +1,448 @@
+// practical_laws.hpp, practical_controller.hpp, practical_tuning.hpp and ControlLoop's safety
+// guard: the laws' closed-loop identities (docs/derivations.md, section 10), the start heading,
+// closed-loop bounds on seeded starts of a limited robot sampled at 100 Hz (with and without
+// noise), the tuner's conditions, and a plant made to diverge.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <limits>
+#include <random>
+
+#include "test_support.hpp"
+#include "unicycle_control/control_loop.hpp"
+#include "unicycle_control/dynamic_model.hpp"
+#include "unicycle_control/kinematic_controller.hpp"
+#include "unicycle_control/kinematic_laws.hpp"
+#include "unicycle_control/kinematic_model.hpp"
+#include "unicycle_control/practical_controller.hpp"
+#include "unicycle_control/practical_laws.hpp"
+#include "unicycle_control/practical_tuning.hpp"
+#include "unicycle_control/sampled_simulation.hpp"
+#include "unicycle_control/singularity_measure.hpp"
+#include "unicycle_control/transforms.hpp"
+
+using namespace unicycle_control;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// ẋ3 = x1 u2 − x2 u1 and ṙ = (x1 u1 + x2 u2) / r under (4).
+double x3_rate(const IntegratorStated& x, const IntegratorInputd& u) {
+  return x[0] * u[1] - x[1] * u[0];
+}
+double r_rate(const IntegratorStated& x, const IntegratorInputd& u) {
+  return (x[0] * u[0] + x[1] * u[1]) / std::hypot(x[0], x[1]);
+}
+
+Posed disc_start(std::mt19937_64& gen) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const double radius = 10 * std::sqrt(unit(gen));
+  const double bearing = 2 * kPi * unit(gen);
+  return {radius * std::cos(bearing), radius * std::sin(bearing), wrap_angle(2 * kPi * unit(gen))};
+}
+
+struct RunBounds {
+  bool reached = false;  // within 1 cm and 1 degree at the end and latched
+  bool held = true;      // within 3 cm and 3 degrees over the last 10 s
+  double excursion = 0;  // max distance / max(start distance, 1 m)
+  double winding = 0;    // max |theta - theta0| / 2 pi
+  double turn_rate = 0;
+  double speed = 0;
+  bool finite = true;
+  long switches = 0;
+};
+
+template <typename Model, typename Loop>
+RunBounds run(const Model& model, Loop& loop, const typename Model::State& initial, double noise_xy,
+              double noise_theta, std::uint64_t seed, double duration = 60) {
+  using State = typename Model::State;
+  RunBounds b;
+  std::mt19937_64 gen(seed);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  SampledSimulationOptionsd options;
+  options.control_period = 0.01;
+  options.duration = duration;
+  const double scale = std::max(1.0, std::hypot(initial[0], initial[1]));
+  const auto measure = [&](double, const State& s) {
+    State m = s;
+    m[0] += noise_xy * gauss(gen);
+    m[1] += noise_xy * gauss(gen);
+    m[2] += noise_theta * gauss(gen);
+    return m;
+  };
+  const auto observe = [&](const auto& record) {
+    const State& s = record.state;
+    b.finite = b.finite && record.command.allFinite();
+    const double distance = std::hypot(s[0], s[1]);
+    b.excursion = std::max(b.excursion, distance / scale);
+    b.winding = std::max(b.winding, std::abs(s[2] - initial[2]) / (2 * kPi));
+    if constexpr (std::is_same_v<State, DynamicStated>) {
+      b.turn_rate = std::max(b.turn_rate, std::abs(s[4]));
+      b.speed = std::max(b.speed, std::abs(s[3]));
+    } else {
+      b.turn_rate = std::max(b.turn_rate, std::abs(record.applied[1]));
+      b.speed = std::max(b.speed, std::abs(record.applied[0]));
+    }
+    if (record.t >= duration - 10) {
+      b.held = b.held && distance <= 0.03 && std::abs(wrap_angle(s[2])) <= 3 * kPi / 180;
+    }
+  };
+  const State end =
+      run_sampled(model, loop, initial, options, measure, detail::IdealActuator{}, observe);
+  b.switches = loop.switch_count();
+  b.reached = loop.goal_reached() && std::hypot(end[0], end[1]) <= 0.01 &&
+              std::abs(wrap_angle(end[2])) <= kPi / 180;
+  return b;
+}
+
+ControlLoopParamsd practical_loop_params() {
+  ControlLoopParamsd p;
+  p.stop_at_goal = true;
+  p.settle_updates = 3;
+  return p;
+}
+
+}  // namespace
+
+TEST_CASE("floored invariant law is law 6 with no floor and keeps r decaying at k1",
+          "[practical]") {
+  auto gen = test_support::rng(11);
+  FlooredInvariantGainsd g;
+  g.k1 = 0.7;
+  g.k2 = 2.3;
+  for (int i = 0; i < 200; ++i) {
+    const IntegratorStated x = test_support::uniform<IntegratorStated>(gen, -3, 3);
+    g.noise_floor = 0;
+    const IntegratorInputd paper = KinematicInvariantLawd::evaluate({g.k1, g.k2}, x);
+    CHECK(FlooredInvariantLawd::evaluate(g, x) == paper);
+    g.noise_floor = 0.4;
+    const IntegratorInputd u = FlooredInvariantLawd::evaluate(g, x);
+    const double r2 = x[0] * x[0] + x[1] * x[1];
+    // Section 10.2: ṙ = −k1 r, ẋ3 = −k2 x3 r² / (r² + r_f²).
+    CHECK(r_rate(x, u) == Approx(-g.k1 * std::sqrt(r2)).margin(1e-12));
+    CHECK(x3_rate(x, u) == Approx(-g.k2 * x[2] * r2 / (r2 + 0.16)).margin(1e-12));
+  }
+  g.noise_floor = 0.4;
+  CHECK(FlooredInvariantLawd::evaluate(g, IntegratorStated(0, 0, 5)).isZero());
+}
+
+TEST_CASE("escape law grows r and never grows the magnitude of x3", "[practical]") {
+  auto gen = test_support::rng(12);
+  EscapeGainsd g;
+  int turned = 0;
+  for (int i = 0; i < 2000; ++i) {
+    IntegratorStated x = test_support::uniform<IntegratorStated>(gen, -2, 2);
+    x[2] *= 10;  // mostly in D_eta_bar
+    const IntegratorInputd u = EscapeLawd::evaluate(g, x);
+    REQUIRE(u.allFinite());
+    const double rho = std::abs(x[2]) / g.eta_exit;
+    const double r = std::hypot(x[0], x[1]);
+    // ṙ = k_e (ρ − r); |x3| non-increasing.
+    CHECK(r_rate(x, u) == Approx(g.rate * (rho - r)).margin(1e-9));
+    CHECK(x3_rate(x, u) * x[2] <= 1e-12);
+    turned += x3_rate(x, u) * x[2] < 0 ? 1 : 0;
+    const Eigen::Vector2d p = EscapeLawd::exit_point(g, x);
+    CHECK(p.norm() == Approx(rho).epsilon(1e-12));
+    CHECK(std::abs(p[0]) <= g.max_heading_change * (1 + 1e-12));
+    CHECK(p[0] * p[1] * x[2] >= 0);  // at p, x1 x2 has the sign of x3
+  }
+  CHECK(turned > 1000);  // the across term acts on most states, not only the radial one
+  // On the singular set: straight to the exit point, nonzero.
+  const IntegratorInputd u = EscapeLawd::evaluate(g, IntegratorStated(0, 0, 3));
+  CHECK(u.norm() > 0);
+  CHECK(u == g.rate * EscapeLawd::exit_point(g, IntegratorStated(0, 0, 3)));
+}
+
+TEST_CASE("escape law leaves D eta bar at a bounded radius", "[practical]") {
+  // Integrated in x-space (Euler, 1 ms): |eta| falls strictly and crosses eta_bar at
+  // r <= |x3(0)| / eta_bar, with |x3| never above its start.
+  auto gen = test_support::rng(13);
+  const EscapeGainsd g;
+  const double eta_bar = 4;
+  for (int i = 0; i < 100; ++i) {
+    IntegratorStated x = test_support::uniform<IntegratorStated>(gen, -1, 1);
+    x[0] *= 0.1;
+    x[1] *= 0.1;
+    x[2] = (x[2] < 0 ? -1 : 1) * (1 + 9 * std::abs(x[2]));
+    const double x3_start = std::abs(x[2]);
+    double eta = std::abs(singularity_measure(x));
+    int steps = 0;
+    while (select_law(x, eta_bar) == Law::kSingularity && steps < 100000) {
+      const IntegratorInputd u = EscapeLawd::evaluate(g, x);
+      x += 1e-3 * IntegratorStated(u[0], u[1], x[0] * u[1] - x[1] * u[0]);
+      const double next = std::abs(singularity_measure(x));
+      REQUIRE(next <= eta + 1e-9);
+      eta = next;
+      ++steps;
+    }
+    REQUIRE(steps < 100000);
+    CHECK(std::hypot(x[0], x[1]) <= x3_start / eta_bar * 1.01);
+    CHECK(std::abs(x[2]) <= x3_start * (1 + 1e-6));
+  }
+}
+
+TEST_CASE("practical start heading turns the other way round only into the invariant region",
+          "[practical]") {
+  auto gen = test_support::rng(14);
+  const PracticalKinematicParamsd p;
+  const PracticalKinematicControllerd controller(p);
+  int shifted = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const Posed pose = disc_start(gen);
+    const double theta = controller.start_heading(pose);
+    const double eta0 = std::abs(singularity_measure(to_integrator(pose)));
+    if (theta == pose[2]) continue;
+    ++shifted;
+    CHECK(std::abs(std::abs(theta - pose[2]) - 2 * kPi) < 1e-12);
+    CHECK(std::abs(theta) <= 1.5 * kPi);
+    CHECK(eta0 >= p.eta_bar);
+    Posed turned = pose;
+    turned[2] = theta;
+    CHECK(std::abs(singularity_measure(to_integrator(turned))) < p.eta_bar);
+  }
+  CHECK(shifted > 20);
+  // The paper's controllers take the heading as given.
+  CHECK(KinematicControllerd().start_heading(Posed(1, 2, 3)) == 3);
+}
+
+TEST_CASE("practical kinematic mode reaches every seeded start within the bounds", "[practical]") {
+  auto gen = test_support::rng(15);
+  const KinematicModeld model;
+  const PracticalKinematicParamsd params = tune_practical(KinematicRobotd{});
+  for (int i = 0; i < 200; ++i) {
+    const Posed start = disc_start(gen);
+    ControlLoop<PracticalKinematicControllerd> loop(params, practical_loop_params());
+    const RunBounds b = run(model, loop, start, 0, 0, 0);
+    INFO("start " << start.transpose());
+    CHECK(b.finite);
+    CHECK(b.reached);
+    CHECK(b.excursion <= 1.10);
+    CHECK(b.winding <= 1.0);
+    CHECK(b.turn_rate <= 2.0 + 1e-12);
+    CHECK(b.speed <= 1.0 + 1e-12);
+    CHECK(b.switches <= 2);
+  }
+}
+
+TEST_CASE("practical dynamic mode reaches every seeded start within the bounds", "[practical]") {
+  auto gen = test_support::rng(16);
+  const DynamicModeld model;
+  const PracticalDynamicParamsd params = tune_practical(DynamicRobotd{});
+  for (int i = 0; i < 120; ++i) {
+    const Posed start = disc_start(gen);
+    DynamicStated initial = DynamicStated::Zero();
+    initial.head<3>() = start;
+    ControlLoop<PracticalDynamicControllerd> loop(params, practical_loop_params());
+    const RunBounds b = run(model, loop, initial, 0, 0, 0);
+    INFO("start " << start.transpose());
+    CHECK(b.finite);
+    CHECK(b.reached);
+    CHECK(b.excursion <= 1.10);
+    CHECK(b.winding <= 1.0);
+    CHECK(b.turn_rate <= 2.0);
+    CHECK(b.switches <= 2);
+  }
+}
+
+TEST_CASE("practical mode holds the goal under seeded measurement noise", "[practical]") {
+  // 1 cm and 1 degree of noise: held within 3 cm and 3 degrees over the last 10 s, and at most
+  // two law switches, on at least 98 of 100 runs of each robot.
+  auto gen = test_support::rng(17);
+  const KinematicModeld kinematic;
+  const DynamicModeld dynamic;
+  int held = 0, calm = 0, runs = 0;
+  for (int i = 0; i < 100; ++i) {
+    const Posed start = disc_start(gen);
+    ControlLoop<PracticalKinematicControllerd> k(tune_practical(KinematicRobotd{}),
+                                                 practical_loop_params());
+    const RunBounds a = run(kinematic, k, start, 0.01, kPi / 180, 100 + i);
+    DynamicStated initial = DynamicStated::Zero();
+    initial.head<3>() = start;
+    ControlLoop<PracticalDynamicControllerd> d(tune_practical(DynamicRobotd{}),
+                                               practical_loop_params());
+    const RunBounds b = run(dynamic, d, initial, 0.01, kPi / 180, 200 + i);
+    for (const RunBounds* r : {&a, &b}) {
+      CHECK(r->finite);
+      held += r->held ? 1 : 0;
+      calm += r->switches <= 2 ? 1 : 0;
+      ++runs;
+    }
+  }
+  CHECK(held >= runs - 4);
+  CHECK(calm >= runs - 4);
+}
+
+TEST_CASE("practical tuner output meets the sufficient conditions and the limits", "[practical]") {
+  for (const double period : {0.001, 0.01, 0.05, 0.2}) {
+    for (const double turn : {0.5, 2.0, 8.0}) {
+      KinematicRobotd robot;
+      robot.max_speed = 0.3 * turn;
+      robot.max_turn_rate = turn;
+      robot.control_period = period;
+      const PracticalKinematicParamsd p = tune_practical(robot);
+      CHECK_NOTHROW(p.validate());
+      CHECK(p.invariant.k2 > 2 * p.invariant.k1);  // bounded turning; Prop. 3.2's k2 > k1
+      CHECK(p.invariant.k2 * period <= kMaxGainPeriod + 1e-12);
+      CHECK(p.singularity.rate * period <= kMaxGainPeriod + 1e-12);
+      CHECK(p.singularity.eta_exit < p.eta_bar);
+      CHECK(p.max_speed == robot.max_speed);
+      CHECK(p.max_turn_rate == robot.max_turn_rate);
+      DynamicRobotd heavy;
+      heavy.model.mass = 3 * turn;
+      heavy.model.inertia = 7;
+      heavy.max_turn_rate = turn;
+      heavy.control_period = period;
+      const PracticalDynamicParamsd d = tune_practical(heavy);
+      CHECK(d.speed_bandwidth * period <= kMaxGainPeriod + 1e-12);
+      CHECK(d.turn_bandwidth * period <= kMaxGainPeriod + 1e-12);
+      CHECK(d.speed_bandwidth >= d.kinematic.invariant.k1);
+      CHECK(d.model.mass == heavy.model.mass);
+      CHECK(d.max_force == heavy.max_force);
+      CHECK(d.kinematic.max_turn_rate == turn);
+    }
+  }
+  // The documented defaults are the tuner's output for the default robots.
+  const PracticalKinematicParamsd k = tune_practical(KinematicRobotd{});
+  const PracticalKinematicParamsd kd;
+  CHECK(k.invariant.k1 == kd.invariant.k1);
+  CHECK(k.invariant.k2 == kd.invariant.k2);
+  CHECK(k.invariant.noise_floor == kd.invariant.noise_floor);
+  CHECK(k.singularity.rate == kd.singularity.rate);
+  CHECK(k.singularity.eta_exit == kd.singularity.eta_exit);
+  CHECK(k.singularity.max_heading_change == kd.singularity.max_heading_change);
+  CHECK(k.eta_bar == kd.eta_bar);
+  CHECK(k.eta_hysteresis == kd.eta_hysteresis);
+  const PracticalDynamicParamsd d = tune_practical(DynamicRobotd{});
+  const PracticalDynamicParamsd dd;
+  CHECK(d.speed_bandwidth == dd.speed_bandwidth);
+  CHECK(d.turn_bandwidth == dd.turn_bandwidth);
+  CHECK(d.braking_fraction == dd.braking_fraction);
+  CHECK(d.max_force == dd.max_force);
+  CHECK(d.max_torque == dd.max_torque);
+  CHECK(d.kinematic.invariant.k1 == dd.kinematic.invariant.k1);
+
+  KinematicRobotd bad;
+  bad.control_period = 0;
+  CHECK_THROWS_WITH(tune_practical(bad), Catch::Contains("KinematicRobot::control_period"));
+  DynamicRobotd worse;
+  worse.max_torque = -1;
+  CHECK_THROWS_WITH(tune_practical(worse), Catch::Contains("DynamicRobot::max_torque = -1"));
+  PracticalKinematicParamsd crossed;
+  crossed.singularity.eta_exit = crossed.eta_bar;
+  CHECK_THROWS_WITH(PracticalKinematicControllerd(crossed),
+                    Catch::Contains("EscapeGains::eta_exit = 4"));
+  PracticalDynamicParamsd brake;
+  brake.braking_fraction = 1.5;
+  CHECK_THROWS_WITH(PracticalDynamicControllerd(brake),
+                    Catch::Contains("PracticalDynamicParams::braking_fraction = 1.5"));
+}
+
+TEST_CASE("practical controllers give finite commands on the singular set and at the origin",
+          "[practical]") {
+  const PracticalKinematicControllerd k;
+  const PracticalDynamicControllerd d;
+  for (const Posed& pose : {Posed(0, 0, 0), Posed(0, 1, 0), Posed(0, -1e-300, 0),
+                            Posed(1e150, -1e150, 1e6), Posed(0, 1e150, 0)}) {
+    CHECK(k.compute(pose).input.allFinite());
+    DynamicStated s = DynamicStated::Zero();
+    s.head<3>() = pose;
+    CHECK(d.compute(s).input.allFinite());
+    CHECK(d.stop(s).allFinite());
+  }
+  CHECK(k.compute(Posed(0, 0, 0)).input.isZero());
+  // On D∞ the escape law moves the robot off it.
+  CHECK(k.compute(Posed(0, 1, 0)).law == Law::kSingularity);
+  CHECK(k.compute(Posed(0, 1, 0)).input.norm() > 0);
+}
+
+TEST_CASE("practical dynamic stop brakes within the force and torque bounds", "[practical]") {
+  const PracticalDynamicControllerd d;
+  DynamicStated s;
+  s << 1, 2, 0.3, 0.8, -0.5;
+  const Wrenchd w = d.stop(s);
+  CHECK(w[0] < 0);
+  CHECK(w[1] > 0);
+  CHECK(std::abs(w[0]) <= d.params().max_force);
+  CHECK(std::abs(w[1]) <= d.params().max_torque);
+  s[3] = s[4] = 0;
+  CHECK(d.stop(s).isZero());
+  CHECK(KinematicControllerd().stop(Posed(1, 2, 3)).isZero());
+}
+
+TEST_CASE("safety guard stops a run that a reversed actuator drives away", "[practical]") {
+  // The plant drives the wrong way (drive motors wired backwards): the controller drives it away.
+  // With the guard the distance stays within the bound (plus one period of travel) and the robot is
+  // stopped.
+  const KinematicModeld model;
+  const Posed start(2, 1, 0.3);
+  const auto reversed = [](double, const Posed&, const Velocityd& c) {
+    return Velocityd(-c[0], c[1]);
+  };
+  SampledSimulationOptionsd options;
+  options.duration = 60;
+  for (const bool guarded : {false, true}) {
+    ControlLoopParamsd lp;
+    if (guarded) lp.safety = SafetyGuardd{};
+    ControlLoop<KinematicControllerd> loop(KinematicControllerParamsd{}, lp,
+                                           VelocityLimitsd{1, 2, LimitMode::kClamp});
+    double farthest = 0;
+    LoopStatus last = LoopStatus::kRunning;
+    Velocityd last_command = Velocityd::Zero();
+    const Posed end = run_sampled(
+        model, loop, start, options, detail::PerfectMeasurement{}, reversed, [&](const auto& r) {
+          farthest = std::max(farthest, std::hypot(r.state[0], r.state[1]));
+          last = r.status;
+          last_command = r.command;
+        });
+    const double bound = 3 * std::hypot(start[0], start[1]);
+    if (guarded) {
+      CHECK(loop.safety_stopped());
+      CHECK(last == LoopStatus::kSafetyStop);
+      CHECK(last_command.isZero());
+      CHECK(farthest <= bound + 0.01 * 1.0 + 1e-9);
+      loop.reset();
+      CHECK_FALSE(loop.safety_stopped());
+    } else {
+      CHECK(std::hypot(end[0], end[1]) > bound);  // what the guard is there for
+      CHECK_FALSE(loop.safety_stopped());
+    }
+  }
+  // Spin: a heading change beyond the bound trips it too, and a dynamic robot brakes.
+  ControlLoopParamsd lp;
+  lp.safety = SafetyGuardd{};
+  lp.safety->max_heading_change = 1.0;
+  ControlLoop<PracticalDynamicControllerd> loop(PracticalDynamicParamsd{}, lp);
+  DynamicStated s;
+  s << 1, 0, 0, 0.5, 2;
+  CHECK(loop.update(0, s).status != LoopStatus::kSafetyStop);
+  s[2] = 1.2;
+  const auto out = loop.update(0.01, s);
+  CHECK(out.status == LoopStatus::kSafetyStop);
+  CHECK(out.command[0] < 0);
+  CHECK(out.command[1] < 0);
+  ControlLoopParamsd invalid;
+  invalid.safety = SafetyGuardd{};
+  invalid.safety->max_distance_ratio = 0;
+  CHECK_THROWS_WITH(ControlLoop<KinematicControllerd>(KinematicControllerParamsd{}, invalid),
+                    Catch::Contains("SafetyGuard::max_distance_ratio = 0"));
+  invalid.safety.reset();
+  invalid.settle_updates = 0;
+  CHECK_THROWS_WITH(ControlLoop<KinematicControllerd>(KinematicControllerParamsd{}, invalid),
+                    Catch::Contains("ControlLoopParams::settle_updates = 0"));
+}
+
+TEST_CASE("settle updates latch the goal only after consecutive updates within tolerance",
+          "[practical]") {
+  ControlLoopParamsd lp;
+  lp.settle_updates = 3;
+  ControlLoop<KinematicControllerd> loop(KinematicControllerParamsd{}, lp);
+  const Posed in(0.001, 0, 0), out(0.5, 0, 0);
+  loop.update(0, in);
+  loop.update(0.01, in);
+  loop.update(0.02, out);
+  loop.update(0.03, in);
+  loop.update(0.04, in);
+  CHECK_FALSE(loop.goal_reached());
+  loop.update(0.05, in);
+  CHECK(loop.goal_reached());
+}
