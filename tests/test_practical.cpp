@@ -111,14 +111,14 @@ TEST_CASE("floored invariant law is law 6 with no floor and keeps r decaying at 
   g.k1 = 0.7;
   g.k2 = 2.3;
   for (int i = 0; i < 200; ++i) {
-    const IntegratorStated x = test_support::uniform<IntegratorStated>(gen, -3, 3);
+    const auto x = test_support::uniform<IntegratorStated>(gen, -3, 3);
     g.noise_floor = 0;
     const IntegratorInputd paper = KinematicInvariantLawd::evaluate({g.k1, g.k2}, x);
     CHECK(FlooredInvariantLawd::evaluate(g, x) == paper);
     g.noise_floor = 0.4;
     const IntegratorInputd u = FlooredInvariantLawd::evaluate(g, x);
     const double r2 = x[0] * x[0] + x[1] * x[1];
-    // Section 10.2: ṙ = −k1 r, ẋ3 = −k2 x3 r² / (r² + r_f²).
+    // Section 10: ṙ = −k1 r, ẋ3 = −k2 x3 r² / (r² + r_f²).
     CHECK(r_rate(x, u) == Approx(-g.k1 * std::sqrt(r2)).margin(1e-12));
     CHECK(x3_rate(x, u) == Approx(-g.k2 * x[2] * r2 / (r2 + 0.16)).margin(1e-12));
   }
@@ -131,7 +131,7 @@ TEST_CASE("escape law grows r and never grows the magnitude of x3", "[practical]
   EscapeGainsd g;
   int turned = 0;
   for (int i = 0; i < 2000; ++i) {
-    IntegratorStated x = test_support::uniform<IntegratorStated>(gen, -2, 2);
+    auto x = test_support::uniform<IntegratorStated>(gen, -2, 2);
     x[2] *= 10;  // mostly in D_eta_bar
     const IntegratorInputd u = EscapeLawd::evaluate(g, x);
     REQUIRE(u.allFinite());
@@ -160,7 +160,7 @@ TEST_CASE("escape law leaves D eta bar at a bounded radius", "[practical]") {
   const EscapeGainsd g;
   const double eta_bar = 4;
   for (int i = 0; i < 100; ++i) {
-    IntegratorStated x = test_support::uniform<IntegratorStated>(gen, -1, 1);
+    auto x = test_support::uniform<IntegratorStated>(gen, -1, 1);
     x[0] *= 0.1;
     x[1] *= 0.1;
     x[2] = (x[2] < 0 ? -1 : 1) * (1 + 9 * std::abs(x[2]));

@@ -76,7 +76,7 @@ template <typename Scalar>
 Scalar practical_start_heading(const Pose<Scalar>& pose, const Scalar& eta_bar) noexcept {
   using std::abs;
   const Scalar theta = pose[state_index::kTheta];
-  const Scalar pi = Scalar(EIGEN_PI);
+  const auto pi = Scalar(EIGEN_PI);
   Scalar best = theta;
   Scalar best_eta = abs(singularity_measure(to_integrator(pose)));
   if (best_eta < eta_bar) return theta;

@@ -1,6 +1,6 @@
 /// @file
 /// @brief Gains and η̄ of the practical mode from what a user knows about the robot: its limits,
-/// mass and inertia, and the control period (docs/derivations.md, section 10.5).
+/// mass and inertia, and the control period (docs/derivations.md, section 10, "Tuning").
 #pragma once
 
 #include <algorithm>
@@ -59,7 +59,7 @@ inline constexpr double kMaxGainPeriod = 0.5;
 /// k1 = min(ω_max, kMaxGainPeriod / (3 T)): a heading error of 1 rad asks for the full turn
 /// rate; k2 = 3 k1 (> 2 k1: bounded turning, > k1: Prop. 3.2's invariance); escape rate k2;
 /// η̄ = 4, η_e = 2, h = 2 (η̄ trades the escape's detour against the time law (6) needs to bring
-/// |η| down; section 10.5); noise floor 0.1; the bounds are the robot's.
+/// |η| down; section 10, "Tuning"); noise floor 0.1; the bounds are the robot's.
 /// @throws InvalidParameter naming the first invalid field of @p robot.
 template <typename Scalar>
 PracticalKinematicParams<Scalar> tune_practical(const KinematicRobot<Scalar>& robot) {
