@@ -12,6 +12,7 @@
 #include <deque>
 #include <fstream>
 #include <limits>
+#include <optional>
 #include <random>
 #include <sstream>
 #include <string>
@@ -22,6 +23,7 @@
 #include "baselines/graceful.hpp"
 #include "baselines/polar.hpp"
 #include "cli.hpp"
+#include "streaming.hpp"
 #include "unicycle_control/unicycle_control.hpp"
 
 namespace uc = unicycle_control;
@@ -277,15 +279,6 @@ Outcome run_controller(const Options& o, const std::string& name, long index,
   return run_one(o, model, loop, start, index, limit, path);
 }
 
-// The p-th percentile (nearest rank) of @p values; +inf entries are runs that did not reach.
-double percentile(std::vector<double> values, double p) {
-  if (values.empty()) return 0;
-  std::sort(values.begin(), values.end());
-  const auto rank =
-      static_cast<std::size_t>(std::ceil(p / 100 * static_cast<double>(values.size())));
-  return values[std::min(values.size() - 1, rank == 0 ? 0 : rank - 1)];
-}
-
 std::string format_time(double t) {
   if (!std::isfinite(t)) return "";
   char buffer[32];
@@ -419,131 +412,140 @@ Options parse(int argc, char** argv) {
   return o;
 }
 
+// What the summary keeps of one controller's runs: maxima, counts, printed-value percentiles and
+// the three worst runs, so memory does not grow with the number of starts.
+struct Tally {
+  streaming::PrintedQuantiles reach{"%.2f"};  // reach time, +inf if not reached
+  streaming::PrintedQuantiles switches{"%.0f"};
+  streaming::PrintedQuantiles final_error{"%.3g"};
+  double excursion = 0, turn_rate = 0, winding = 0;
+  long reached = 0, held = 0;
+  // Worst first: not reached, then the largest final error, then the largest excursion; ties in
+  // start order (a stable sort of all runs would give the same three).
+  std::vector<std::pair<long, Outcome>> worst;
+
+  void add(long start, const Outcome& r) {
+    reach.add(r.reached ? r.reach_time : std::numeric_limits<double>::infinity());
+    switches.add(static_cast<double>(r.switches));
+    final_error.add(r.final_error);
+    excursion = std::max(excursion, r.excursion);
+    turn_rate = std::max(turn_rate, r.turn_rate);
+    winding = std::max(winding, r.winding);
+    reached += r.reached ? 1 : 0;
+    held += r.held ? 1 : 0;
+    const auto worse = [](const Outcome& x, const Outcome& y) {
+      if (x.reached != y.reached) return !x.reached;
+      if (x.final_error != y.final_error) return x.final_error > y.final_error;
+      return x.excursion > y.excursion;
+    };
+    auto at = worst.begin();
+    while (at != worst.end() && !worse(r, at->second)) ++at;
+    if (at - worst.begin() < 3) worst.insert(at, {start, r});
+    if (worst.size() > 3) worst.pop_back();
+  }
+};
+
 int compare(const Options& o) {
-  std::vector<long> starts;
-  for (long k = o.shard; k < o.samples; k += o.shards) starts.push_back(k);
-  const std::size_t nc = o.controllers.size();
-  std::vector<Outcome> results(starts.size() * nc);
-  std::atomic<std::size_t> next{0};
+  const long starts = o.shard < o.samples ? (o.samples - o.shard + o.shards - 1) / o.shards : 0;
+  const auto start_of = [&](long s) { return o.shard + s * o.shards; };
+  const long nc = static_cast<long>(o.controllers.size());
+  std::vector<Tally> tallies(static_cast<std::size_t>(nc));
   std::atomic<long> done{0};
   const bool progress = o.progress == 1 || (o.progress == -1 && isatty(STDERR_FILENO));
-  const auto worker = [&] {
-    for (std::size_t i = next++; i < results.size(); i = next++) {
-      results[i] = run_controller(o, o.controllers[i % nc], starts[i / nc]);
-      ++done;
-    }
-  };
-  std::vector<std::thread> pool;
-  for (unsigned k = 1; k < o.threads; ++k) pool.emplace_back(worker);
+  const char* robot = o.dynamic ? "dynamic" : "kinematic";
+  std::optional<streaming::AtomicFile> csv;
+  if (!o.csv.empty()) {
+    csv.emplace(o.csv, "--csv");
+    csv->stream() << kRunHeader << '\n';
+  }
+  std::thread bar;
+  std::atomic<bool> finished{false};
   if (progress) {
-    std::thread bar([&] {
-      while (done < static_cast<long>(results.size())) {
-        draw_progress(done, static_cast<long>(results.size()));
+    bar = std::thread([&] {
+      while (!finished) {
+        draw_progress(done, starts * nc);
         std::this_thread::sleep_for(std::chrono::milliseconds(200));
       }
     });
-    worker();
-    for (auto& t : pool) t.join();
-    bar.join();
-    draw_progress(done, static_cast<long>(results.size()));
+  }
+  // Run i is start i / nc with controller i % nc; rows go out in that order as they complete.
+  streaming::ordered_parallel<Outcome>(
+      starts * nc, o.threads,
+      [&](long i) {
+        return run_controller(o, o.controllers[static_cast<std::size_t>(i % nc)], start_of(i / nc));
+      },
+      [&](long i, const Outcome& r) {
+        const long s = start_of(i / nc), c = i % nc;
+        tallies[static_cast<std::size_t>(c)].add(s, r);
+        if (!csv) return;
+        const uc::Posed start = start_pose(o, s);
+        char row[512];
+        std::snprintf(
+            row, sizeof row, "%ld,%s,%s,%ld,%.9g,%.9g,%.9g,%d,%.2f,%.6g,%.6g,%.6g,%ld,%.6g,%d,%s",
+            s * nc + c, robot, o.controllers[static_cast<std::size_t>(c)].c_str(), s, start[0],
+            start[1], start[2], r.reached ? 1 : 0, r.reach_time, r.excursion, r.turn_rate,
+            r.winding, r.switches, r.final_error, r.held ? 1 : 0, r.cause.c_str());
+        csv->stream() << row << '\n';
+      },
+      done);
+  finished = true;
+  if (bar.joinable()) bar.join();
+  if (progress) {
+    draw_progress(done, starts * nc);
     std::fprintf(stderr, "\n");
-  } else {
-    worker();
-    for (auto& t : pool) t.join();
   }
 
-  const char* robot = o.dynamic ? "dynamic" : "kinematic";
   std::ostringstream summary;
   summary << kSummaryHeader << '\n';
   std::printf(
       "%ld starts (shard %ld/%ld), seed %lu, %s robot, %g Hz, %g s, limits %g,%g, noise "
       "%g m %g deg, delay %ld\n",
-      static_cast<long>(starts.size()), o.shard, o.shards, o.seed, robot, o.rate, o.duration,
-      o.limit_a, o.limit_b, o.noise_xy, o.noise_theta_deg, o.delay);
+      starts, o.shard, o.shards, o.seed, robot, o.rate, o.duration, o.limit_a, o.limit_b,
+      o.noise_xy, o.noise_theta_deg, o.delay);
   std::printf("%-14s %8s %7s %7s %9s %9s %8s %9s %10s %7s\n", "controller", "reached", "t50", "t90",
               "excursion", "turn rate", "winding", "switches", "final p90", "held");
-  for (std::size_t c = 0; c < nc; ++c) {
-    std::vector<double> reach, switches, final_error;
-    double excursion = 0, turn_rate = 0, winding = 0;
-    long reached = 0, held = 0;
-    for (std::size_t s = 0; s < starts.size(); ++s) {
-      const Outcome& r = results[s * nc + c];
-      reach.push_back(r.reached ? r.reach_time : std::numeric_limits<double>::infinity());
-      switches.push_back(static_cast<double>(r.switches));
-      final_error.push_back(r.final_error);
-      excursion = std::max(excursion, r.excursion);
-      turn_rate = std::max(turn_rate, r.turn_rate);
-      winding = std::max(winding, r.winding);
-      reached += r.reached ? 1 : 0;
-      held += r.held ? 1 : 0;
-    }
-    const double n = static_cast<double>(starts.size());
-    const double pct = 100.0 * static_cast<double>(reached) / n;
-    const std::string t50 = format_time(percentile(reach, 50));
-    const std::string t90 = format_time(percentile(reach, 90));
+  for (long c = 0; c < nc; ++c) {
+    const Tally& t = tallies[static_cast<std::size_t>(c)];
+    const double n = static_cast<double>(starts);
+    const double pct = 100.0 * static_cast<double>(t.reached) / n;
+    const std::string t50 = format_time(t.reach.percentile(50));
+    const std::string t90 = format_time(t.reach.percentile(90));
+    const char* name = o.controllers[static_cast<std::size_t>(c)].c_str();
     char row[512];
-    std::snprintf(row, sizeof row, "%s,%s,%zu,%.1f,%s,%s,%.3f,%.3f,%.3f,%.0f,%.3g,%.1f", robot,
-                  o.controllers[c].c_str(), starts.size(), pct, t50.c_str(), t90.c_str(), excursion,
-                  turn_rate, winding, percentile(switches, 99), percentile(final_error, 90),
-                  100.0 * static_cast<double>(held) / n);
+    std::snprintf(row, sizeof row, "%s,%s,%ld,%.1f,%s,%s,%.3f,%.3f,%.3f,%.0f,%.3g,%.1f", robot,
+                  name, starts, pct, t50.c_str(), t90.c_str(), t.excursion, t.turn_rate, t.winding,
+                  t.switches.percentile(99), t.final_error.percentile(90),
+                  100.0 * static_cast<double>(t.held) / n);
     summary << row << '\n';
-    std::printf("%-14s %7.1f%% %7s %7s %9.3f %9.3f %8.3f %9.0f %10.3g %6.1f%%\n",
-                o.controllers[c].c_str(), pct, t50.empty() ? "-" : t50.c_str(),
-                t90.empty() ? "-" : t90.c_str(), excursion, turn_rate, winding,
-                percentile(switches, 99), percentile(final_error, 90),
-                100.0 * static_cast<double>(held) / n);
+    std::printf("%-14s %7.1f%% %7s %7s %9.3f %9.3f %8.3f %9.0f %10.3g %6.1f%%\n", name, pct,
+                t50.empty() ? "-" : t50.c_str(), t90.empty() ? "-" : t90.c_str(), t.excursion,
+                t.turn_rate, t.winding, t.switches.percentile(99), t.final_error.percentile(90),
+                100.0 * static_cast<double>(t.held) / n);
   }
   if (!o.summary.empty()) {
-    std::ofstream out(o.summary);
-    out << summary.str();
-    if (!out) cli::fail("--summary: cannot write '" + o.summary + "'");
+    streaming::AtomicFile out(o.summary, "--summary");
+    out.stream() << summary.str();
+    out.commit();
   }
-  if (!o.csv.empty()) {
-    std::ofstream out(o.csv);
-    out << kRunHeader << '\n';
-    for (std::size_t s = 0; s < starts.size(); ++s) {
-      const uc::Posed start = start_pose(o, starts[s]);
-      for (std::size_t c = 0; c < nc; ++c) {
-        const Outcome& r = results[s * nc + c];
-        char row[512];
-        std::snprintf(row, sizeof row,
-                      "%ld,%s,%s,%ld,%.9g,%.9g,%.9g,%d,%.2f,%.6g,%.6g,%.6g,%ld,%.6g,%d,%s",
-                      starts[s] * static_cast<long>(nc) + static_cast<long>(c), robot,
-                      o.controllers[c].c_str(), starts[s], start[0], start[1], start[2],
-                      r.reached ? 1 : 0, r.reach_time, r.excursion, r.turn_rate, r.winding,
-                      r.switches, r.final_error, r.held ? 1 : 0, r.cause.c_str());
-        out << row << '\n';
-      }
-    }
-    if (!out) cli::fail("--csv: cannot write '" + o.csv + "'");
-  }
+  if (csv) csv->commit();
   if (!o.paths.empty()) {
-    // Worst first: not reached, then the largest final error, then the largest excursion.
-    std::ofstream out(o.paths);
+    streaming::AtomicFile file(o.paths, "--paths");
+    std::ofstream& out = file.stream();
     out << "controller,index,t,x,y,theta\n";
-    for (std::size_t c = 0; c < nc; ++c) {
-      std::vector<std::size_t> order(starts.size());
-      for (std::size_t s = 0; s < order.size(); ++s) order[s] = s;
-      const auto worse = [&](std::size_t a, std::size_t b) {
-        const Outcome& x = results[a * nc + c];
-        const Outcome& y = results[b * nc + c];
-        if (x.reached != y.reached) return !x.reached;
-        if (x.final_error != y.final_error) return x.final_error > y.final_error;
-        return x.excursion > y.excursion;
-      };
-      std::stable_sort(order.begin(), order.end(), worse);
-      for (std::size_t w = 0; w < std::min<std::size_t>(3, order.size()); ++w) {
+    for (long c = 0; c < nc; ++c) {
+      const std::string& name = o.controllers[static_cast<std::size_t>(c)];
+      for (const auto& [s, outcome] : tallies[static_cast<std::size_t>(c)].worst) {
         Path path;
-        run_controller(o, o.controllers[c], starts[order[w]], &path);
+        run_controller(o, name, s, &path);
         for (const auto& p : path) {
           char row[256];
-          std::snprintf(row, sizeof row, "%s,%ld,%.2f,%.6g,%.6g,%.6g", o.controllers[c].c_str(),
-                        starts[order[w]], p[0], p[1], p[2], p[3]);
+          std::snprintf(row, sizeof row, "%s,%ld,%.2f,%.6g,%.6g,%.6g", name.c_str(), s, p[0], p[1],
+                        p[2], p[3]);
           out << row << '\n';
         }
       }
     }
-    if (!out) cli::fail("--paths: cannot write '" + o.paths + "'");
+    file.commit();
   }
   return 0;
 }

@@ -15,6 +15,7 @@
 #include <string>
 
 #include "cli.hpp"
+#include "streaming.hpp"
 #include "unicycle_control/unicycle_control.hpp"
 
 namespace uc = unicycle_control;
@@ -118,10 +119,11 @@ int run(const Options& o, const typename Controller::Params& params) {
   const uc::DifferentialDrived drive(drive_params);
   const uc::DynamicModeld model;
 
-  std::ofstream csv;
-  if (!o.csv.empty()) {
-    csv.open(o.csv);
-    if (!csv) cli::fail("--csv: cannot open '" + o.csv + "' for writing");
+  std::optional<streaming::AtomicFile> file;  // complete or absent, never half written
+  if (!o.csv.empty()) file.emplace(o.csv, "--csv");
+  std::ofstream null_stream;  // not open: writes to it do nothing
+  std::ofstream& csv = file ? file->stream() : null_stream;
+  if (file) {
     csv << "t,x,y,theta,v,omega,F,N,tau_left,tau_right,mode,status\n";
     csv.precision(10);
   }
@@ -173,7 +175,7 @@ int run(const Options& o, const typename Controller::Params& params) {
       std::fflush(stdout);
       next_progress += o.progress;
     }
-    if (csv) {
+    if (file) {
       csv << record.t << ',' << state[0] << ',' << state[1] << ',' << state[2] << ',' << state[3]
           << ',' << state[4] << ',' << record.applied[0] << ',' << record.applied[1] << ','
           << torques[0] << ',' << torques[1] << ',' << static_cast<int>(record.law) << ','
@@ -194,7 +196,10 @@ int run(const Options& o, const typename Controller::Params& params) {
               error.head<2>().norm(), std::abs(error[2]), state[3], state[4]);
   std::printf("  peak wheel torque %.2f N m (%.1f %% of updates saturated)\n", peak_torque,
               100.0 * static_cast<double>(saturated) / static_cast<double>(updates));
-  if (csv) std::printf("  wrote %s\n", o.csv.c_str());
+  if (file) {
+    file->commit();
+    std::printf("  wrote %s\n", o.csv.c_str());
+  }
   return reached_at ? 0 : 1;
 }
 

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "cli.hpp"
+#include "streaming.hpp"
 #include "unicycle_control/unicycle_control.hpp"
 
 namespace uc = unicycle_control;
@@ -210,8 +211,8 @@ std::string format_settling(const std::optional<double>& t) {
 }
 
 void write_csv(const std::string& path, const std::vector<std::pair<Kind, Run>>& runs) {
-  std::ofstream out(path);
-  if (!out) cli::fail("--csv: cannot open '" + path + "' for writing");
+  streaming::AtomicFile file(path, "--csv");  // complete or absent, never half written
+  std::ofstream& out = file.stream();
   out << "controller,t,x,y,theta,v,omega,F,N,mode,x1,x2,x3,eta\n";
   out.precision(10);
   for (const auto& [kind, run] : runs) {
@@ -223,7 +224,7 @@ void write_csv(const std::string& path, const std::vector<std::pair<Kind, Run>>&
           << ',' << uc::singularity_measure(rho) << '\n';
     }
   }
-  if (!out) cli::fail("--csv: writing '" + path + "' failed");
+  file.commit();
 }
 
 }  // namespace

@@ -11,12 +11,15 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <limits>
+#include <optional>
 #include <random>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include "cli.hpp"
+#include "streaming.hpp"
 #include "unicycle_control/unicycle_control.hpp"
 
 namespace uc = unicycle_control;
@@ -213,38 +216,14 @@ Result run_one(const Options& o, Scenario scenario, const typename Controller::P
   return result;
 }
 
-std::vector<Result> run_all(const Options& o, Scenario scenario, bool dynamic) {
-  std::vector<Result> results(static_cast<std::size_t>(o.samples));
-  std::atomic<long> next{0};
-  const auto worker = [&] {
-    for (long i = next++; i < o.samples; i = next++) {
-      results[static_cast<std::size_t>(i)] =
-          dynamic ? run_one<uc::DynamicControllerd>(o, scenario, {}, i)
-                  : run_one<uc::TrackedKinematicControllerd>(o, scenario, {}, i);
-    }
-  };
-  std::vector<std::thread> pool;
-  for (unsigned k = 1; k < o.threads; ++k) pool.emplace_back(worker);
-  worker();
-  for (auto& t : pool) t.join();
-  return results;
-}
-
-double percentile(std::vector<double> v, double p) {
-  std::sort(v.begin(), v.end());
-  const auto i = static_cast<std::size_t>(std::ceil(p / 100 * static_cast<double>(v.size()))) - 1;
-  return v[std::min(i, v.size() - 1)];
-}
-
 }  // namespace
 
 int study(const Options& o) {
-  std::ofstream csv;
+  std::optional<streaming::AtomicFile> csv;
   if (!o.csv.empty()) {
-    csv.open(o.csv);
-    if (!csv) cli::fail("--csv: cannot open '" + o.csv + "' for writing");
-    csv << "scenario,controller,index,x0,y0,theta0,reached,reach_time,final_distance,"
-           "final_heading,switches,near_goal_switches\n";
+    csv.emplace(o.csv, "--csv");
+    csv->stream() << "scenario,controller,index,x0,y0,theta0,reached,reach_time,final_distance,"
+                     "final_heading,switches,near_goal_switches\n";
   }
   std::printf(
       "%ld start poses per row, seed %lu, %g s per run, eta hysteresis %g, goal: 1 cm and 1 deg\n",
@@ -255,33 +234,42 @@ int study(const Options& o) {
               "near-goal chatter: runs, mean");
   for (Scenario scenario : o.scenarios) {
     for (bool dynamic : o.dynamic) {
-      const std::vector<Result> results = run_all(o, scenario, dynamic);
-      std::vector<double> distance, switches, reach;
+      // Rows are written and counted as runs complete, in index order; percentiles are kept as
+      // counts of printed values, so memory does not grow with --samples.
+      streaming::PrintedQuantiles distance("%8.1e"), switches("%5.0f"), reach("%.1f");
       long reached = 0, chatter_runs = 0, chatter_total = 0;
-      for (std::size_t i = 0; i < results.size(); ++i) {
-        const Result& r = results[i];
-        distance.push_back(r.final_distance);
-        switches.push_back(static_cast<double>(r.switches));
-        reach.push_back(r.reached ? r.reach_time : 1e300);
-        reached += r.reached ? 1 : 0;
-        chatter_runs += r.near_goal_switches > 0 ? 1 : 0;
-        chatter_total += r.near_goal_switches;
-        if (csv) {
-          csv << name(scenario) << ',' << (dynamic ? "dynamic" : "kinematic") << ',' << i << ','
-              << r.start[0] << ',' << r.start[1] << ',' << r.start[2] << ',' << r.reached << ','
-              << r.reach_time << ',' << r.final_distance << ',' << r.final_heading << ','
-              << r.switches << ',' << r.near_goal_switches << '\n';
-        }
-      }
-      const double t90 = percentile(reach, 90);
+      std::atomic<long> done{0};
+      streaming::ordered_parallel<Result>(
+          o.samples, o.threads,
+          [&](long i) {
+            return dynamic ? run_one<uc::DynamicControllerd>(o, scenario, {}, i)
+                           : run_one<uc::TrackedKinematicControllerd>(o, scenario, {}, i);
+          },
+          [&](long i, const Result& r) {
+            distance.add(r.final_distance);
+            switches.add(static_cast<double>(r.switches));
+            reach.add(r.reached ? r.reach_time : std::numeric_limits<double>::infinity());
+            reached += r.reached ? 1 : 0;
+            chatter_runs += r.near_goal_switches > 0 ? 1 : 0;
+            chatter_total += r.near_goal_switches;
+            if (csv) {
+              csv->stream() << name(scenario) << ',' << (dynamic ? "dynamic" : "kinematic") << ','
+                            << i << ',' << r.start[0] << ',' << r.start[1] << ',' << r.start[2]
+                            << ',' << r.reached << ',' << r.reach_time << ',' << r.final_distance
+                            << ',' << r.final_heading << ',' << r.switches << ','
+                            << r.near_goal_switches << '\n';
+            }
+          },
+          done);
+      const double t90 = reach.percentile(90);
       char t90_text[32];
-      std::snprintf(t90_text, sizeof t90_text, t90 < 1e299 ? "%.1f" : "> run", t90);
+      std::snprintf(t90_text, sizeof t90_text, std::isfinite(t90) ? "%.1f" : "> run", t90);
       std::printf(
           "%-18s %-10s %7.1f%% %9s | %8.1e %8.1e %8.1e | %5.0f %5.0f %5.0f | %5.1f%%, %.2f\n",
           name(scenario), dynamic ? "dynamic" : "kinematic",
           100.0 * static_cast<double>(reached) / static_cast<double>(o.samples), t90_text,
-          percentile(distance, 50), percentile(distance, 90), percentile(distance, 99),
-          percentile(switches, 50), percentile(switches, 90), percentile(switches, 100),
+          distance.percentile(50), distance.percentile(90), distance.percentile(99),
+          switches.percentile(50), switches.percentile(90), switches.percentile(100),
           100.0 * static_cast<double>(chatter_runs) / static_cast<double>(o.samples),
           static_cast<double>(chatter_total) / static_cast<double>(o.samples));
       std::fflush(stdout);
@@ -289,6 +277,7 @@ int study(const Options& o) {
                            o.require_reached * static_cast<double>(o.samples);
     }
   }
+  if (csv) csv->commit();
   if (below) {
     std::printf("FAILED: a row reached the goal in under %g %% of the runs\n", o.require_reached);
     return 1;

@@ -16,13 +16,16 @@
 #include <fstream>
 #include <iostream>
 #include <mutex>
+#include <optional>
 #include <random>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include "cli.hpp"
+#include "streaming.hpp"
 #include "unicycle_control/unicycle_control.hpp"
 
 namespace uc = unicycle_control;
@@ -187,114 +190,143 @@ void draw_progress(long done, long total, double seconds) {
 }
 
 int run(const RunOptions& o) {
-  std::vector<long> indices;
-  for (long k = o.shard; k < o.total(); k += o.shards) indices.push_back(k);
-  std::vector<Outcome> results(indices.size());
+  // Shard i/n runs poses k = i, i + n, ...: counted, not listed, so nothing grows with the total.
+  const long count = o.shard < o.total() ? (o.total() - o.shard + o.shards - 1) / o.shards : 0;
   const bool progress = o.progress == 1 || (o.progress == -1 && isatty(STDERR_FILENO));
-  std::atomic<long> next{0}, done{0};
+  std::atomic<long> done{0};
   const auto start = std::chrono::steady_clock::now();
   const auto seconds = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   };
   const uc::DynamicControllerd dynamic;
   const uc::TrackedKinematicControllerd kinematic;
-  const auto worker = [&] {
-    for (long i = next++; i < static_cast<long>(indices.size()); i = next++) {
-      const long k = indices[static_cast<std::size_t>(i)];
-      results[static_cast<std::size_t>(i)] =
-          o.dynamic ? simulate_one(o, dynamic, k) : simulate_one(o, kinematic, k);
-      ++done;
-    }
-  };
-  std::vector<std::thread> pool;
-  for (unsigned t = 1; t < o.threads; ++t) pool.emplace_back(worker);
+  std::optional<streaming::AtomicFile> file;
+  if (!o.output.empty()) file.emplace(o.output, "--output");
+  std::ostream& out = file ? static_cast<std::ostream&>(file->stream()) : std::cout;
+  out << kHeader << '\n';
   std::thread reporter;
   std::atomic<bool> finished{false};
   if (progress) {
     reporter = std::thread([&] {
       while (!finished) {
-        draw_progress(done, static_cast<long>(indices.size()), seconds());
+        draw_progress(done, count, seconds());
         std::this_thread::sleep_for(std::chrono::milliseconds(200));
       }
     });
   }
-  worker();
-  for (auto& t : pool) t.join();
+  long reached = 0;
+  // Rows are written as they complete, in index order; at most 64 per thread wait in memory.
+  streaming::ordered_parallel<Outcome>(
+      count, o.threads,
+      [&](long i) {
+        const long k = o.shard + i * o.shards;
+        return o.dynamic ? simulate_one(o, dynamic, k) : simulate_one(o, kinematic, k);
+      },
+      [&](long, const Outcome& r) {
+        out << row(r) << '\n';
+        reached += r.reached ? 1 : 0;
+      },
+      done);
   finished = true;
   if (reporter.joinable()) reporter.join();
   const double elapsed = seconds();
   if (progress) {
-    draw_progress(done, static_cast<long>(indices.size()), elapsed);
+    draw_progress(done, count, elapsed);
     std::fprintf(stderr, "\n");
   }
-
-  std::ofstream file;
-  if (!o.output.empty()) {
-    file.open(o.output);
-    if (!file) cli::fail("--output: cannot open '" + o.output + "' for writing");
-  }
-  std::ostream& out = o.output.empty() ? std::cout : file;
-  out << kHeader << '\n';
-  long reached = 0;
-  for (const Outcome& r : results) {
-    out << row(r) << '\n';
-    reached += r.reached ? 1 : 0;
-  }
   out.flush();
-  if (!out) cli::fail("writing the output failed");
+  if (!out) throw std::runtime_error("writing the output failed");
+  if (file) file->commit();
   std::fprintf(stderr,
-               "shard %ld/%ld: %zu simulations (%g s each) in %.2f s with %u threads: %.1f "
+               "shard %ld/%ld: %ld simulations (%g s each) in %.2f s with %u threads: %.1f "
                "simulations/s; %ld reached the goal\n",
-               o.shard, o.shards, results.size(), o.duration, elapsed, o.threads,
-               static_cast<double>(results.size()) / elapsed, reached);
+               o.shard, o.shards, count, o.duration, elapsed, o.threads,
+               static_cast<double>(count) / elapsed, reached);
   return 0;
+}
+
+// The index in the first column of a per-run CSV row. Merge errors are thrown, so that the
+// output's partial file is removed on the way out; main() reports them and exits 2.
+long row_index(const std::string& line, const std::string& input) {
+  const std::string index = line.substr(0, line.find(','));
+  std::size_t used = 0;
+  long k = -1;
+  try {
+    k = std::stol(index, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != index.size() || k < 0) {
+    std::string message = "bad index '";
+    message.append(index).append("' in '").append(input).append("'");
+    throw std::runtime_error(message);
+  }
+  return k;
 }
 
 int merge(const std::string& output, const std::vector<std::string>& inputs) {
   // Any of the examples' per-run CSVs whose first column is the run index (sweep's, compare's):
-  // every input must have the first one's header.
-  std::vector<std::pair<long, std::string>> rows;
-  std::string header;
-  for (const std::string& input : inputs) {
-    std::ifstream in(input);
-    if (!in) cli::fail("merge: cannot read '" + input + "'");
+  // every input must have the first one's header. Each shard is in index order, so this is a
+  // k-way merge holding one row per input, whatever the number of rows.
+  struct Input {
+    std::ifstream in;
     std::string line;
-    if (!std::getline(in, line) || line.rfind("index,", 0) != 0 ||
+    long index = -1;
+    bool next(const std::string& name) {
+      while (std::getline(in, line)) {
+        if (line.empty()) continue;
+        const long k = row_index(line, name);
+        if (index >= 0 && k <= index) {
+          throw std::runtime_error("'" + name + "' is not in index order (row " +
+                                   std::to_string(k) + " after " + std::to_string(index) + ")");
+        }
+        index = k;
+        return true;
+      }
+      return false;
+    }
+  };
+  std::vector<Input> files(inputs.size());
+  std::string header;
+  for (std::size_t f = 0; f < inputs.size(); ++f) {
+    files[f].in.open(inputs[f]);
+    if (!files[f].in) throw std::runtime_error("cannot read '" + inputs[f] + "'");
+    std::string line;
+    if (!std::getline(files[f].in, line) || line.rfind("index,", 0) != 0 ||
         (!header.empty() && line != header)) {
-      cli::fail(std::string("merge: '") + input +
-                "' is not a shard of the same output (header differs)");
+      throw std::runtime_error("'" + inputs[f] +
+                               "' is not a shard of the same output (header differs)");
     }
     header = line;
-    while (std::getline(in, line)) {
-      if (line.empty()) continue;
-      const std::string index = line.substr(0, line.find(','));
-      std::size_t used = 0;
-      long k = -1;
-      try {
-        k = std::stol(index, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used == 0 || used != index.size() || k < 0) {
-        std::string message = "merge: bad index '";
-        message.append(index).append("' in '").append(input).append("'");
-        cli::fail(message);
-      }
-      rows.emplace_back(k, line);
-    }
   }
-  std::sort(rows.begin(), rows.end());
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    if (rows[i].first != static_cast<long>(i)) {
-      cli::fail("merge: index " + std::to_string(i) +
-                (rows[i].first < static_cast<long>(i) ? " appears twice" : " is missing"));
-    }
+  // (index, file) of each input's current row, smallest first.
+  std::vector<std::pair<long, std::size_t>> heads;
+  for (std::size_t f = 0; f < files.size(); ++f) {
+    if (files[f].next(inputs[f])) heads.emplace_back(files[f].index, f);
   }
-  std::ofstream out(output);
-  if (!out) cli::fail(std::string("merge: cannot write '") + output + "'");
+  const auto later = [](const auto& a, const auto& b) { return a > b; };
+  std::make_heap(heads.begin(), heads.end(), later);
+  streaming::AtomicFile out_file(output, "merge: OUTPUT");
+  std::ofstream& out = out_file.stream();
   out << header << '\n';
-  for (const auto& r : rows) out << r.second << '\n';
-  std::fprintf(stderr, "merged %zu rows from %zu files into %s\n", rows.size(), inputs.size(),
+  long expected = 0;
+  while (!heads.empty()) {
+    std::pop_heap(heads.begin(), heads.end(), later);
+    const auto [k, f] = heads.back();
+    heads.pop_back();
+    if (k != expected) {
+      throw std::runtime_error("index " + std::to_string(expected) +
+                               (k < expected ? " appears twice" : " is missing"));
+    }
+    out << files[f].line << '\n';
+    ++expected;
+    if (files[f].next(inputs[f])) {
+      heads.emplace_back(files[f].index, f);
+      std::push_heap(heads.begin(), heads.end(), later);
+    }
+  }
+  out_file.commit();
+  std::fprintf(stderr, "merged %ld rows from %zu files into %s\n", expected, inputs.size(),
                output.c_str());
   return 0;
 }

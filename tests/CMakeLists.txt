@@ -225,6 +225,29 @@ if(UNICYCLE_CONTROL_BUILD_EXAMPLES AND Python3_FOUND)
     PASS_REGULAR_EXPRESSION "all robustness checks passed")
 endif()
 
+# The studies' memory does not grow with the number of runs (tests/check_memory.py); not under
+# the sanitizers, whose allocator holds freed memory in quarantine.
+if(UNICYCLE_CONTROL_BUILD_EXAMPLES AND Python3_FOUND AND NOT UNICYCLE_CONTROL_SANITIZE)
+  add_test(NAME studies_memory_flat
+    COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_memory.py
+      $<TARGET_FILE:sweep> $<TARGET_FILE:compare> $<TARGET_FILE:robustness>
+      ${CMAKE_CURRENT_BINARY_DIR}/memory)
+  set_tests_properties(studies_memory_flat PROPERTIES
+    PASS_REGULAR_EXPRESSION "all memory checks passed" RUN_SERIAL TRUE)
+endif()
+
+# Any argv: every tool exits 0 or 2 with a message, never a signal, an uncaught exception or a
+# half-written output (tests/check_argv.py; seeded random argv from each tool's --help).
+if(UNICYCLE_CONTROL_BUILD_EXAMPLES AND Python3_FOUND)
+  add_test(NAME examples_any_argv
+    COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_argv.py
+      ${CMAKE_CURRENT_BINARY_DIR}/argv 1 60 $<TARGET_FILE:parallel_parking>
+      $<TARGET_FILE:diff_drive_robot> $<TARGET_FILE:robustness> $<TARGET_FILE:sweep>
+      $<TARGET_FILE:compare>)
+  set_tests_properties(examples_any_argv PROPERTIES
+    PASS_REGULAR_EXPRESSION "all argv checks passed" TIMEOUT 600)
+endif()
+
 # Every citation of docs/derivations.md resolves; every header README names exists.
 if(Python3_FOUND)
   add_test(NAME docs_citations_resolve

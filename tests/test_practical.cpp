@@ -147,6 +147,30 @@ TEST_CASE("escape law grows r and never grows the magnitude of x3", "[practical]
     CHECK(p[0] * p[1] * x[2] >= 0);  // at p, x1 x2 has the sign of x3
   }
   CHECK(turned > 1000);  // the across term acts on most states, not only the radial one
+  // x̂ along ±p exactly (no turn either way): the nearer side, p or −p.
+  const double x3 = g.eta_exit * std::sqrt(2.0);  // ρ = √2: a = b = 1 up to rounding
+  const double rho = x3 / g.eta_exit, a = std::min(rho / std::sqrt(2.0), g.max_heading_change);
+  const double b = std::sqrt((rho - a) * (rho + a));
+  CHECK(EscapeLawd::exit_point(g, IntegratorStated(0.25 * a, 0.25 * b, x3)) ==
+        Eigen::Vector2d(a, b));
+  CHECK(EscapeLawd::exit_point(g, IntegratorStated(-0.25 * a, -0.25 * b, x3)) ==
+        Eigen::Vector2d(-a, -b));
+  CHECK(EscapeLawd::exit_point(g, IntegratorStated(-0.25 * a, 0.25 * b, -x3)) ==
+        Eigen::Vector2d(-a, b));
+  CHECK(EscapeLawd::exit_point(g, IntegratorStated(0.25 * a, -0.25 * b, -x3)) ==
+        Eigen::Vector2d(a, -b));
+  // A small turn still picks the side that shrinks |x3|: here cross(x, p+) x3 = 3.5e-5 > 0.
+  const Eigen::Vector2d small = EscapeLawd::exit_point(g, IntegratorStated(0.01, 0, 0.1));
+  CHECK(small[0] < 0);
+  CHECK(small[1] < 0);
+  // Exactly known values: x3 = 4, eta_e = 2: rho = 2, a = sqrt 2 (below pi/2), b = sqrt 2.
+  const Eigen::Vector2d p4 = EscapeLawd::exit_point(g, IntegratorStated(0, 0, 4));
+  CHECK(p4[0] == Approx(std::sqrt(2.0)).margin(1e-15));
+  CHECK(p4[1] == Approx(std::sqrt(2.0)).margin(1e-15));
+  // Far away, a is capped at a_max and b takes the rest: x3 = 40: rho = 20.
+  const Eigen::Vector2d p40 = EscapeLawd::exit_point(g, IntegratorStated(0, 0, -40));
+  CHECK(p40[0] == Approx(g.max_heading_change).margin(1e-15));
+  CHECK(p40[1] == Approx(-std::sqrt(400 - g.max_heading_change * g.max_heading_change)).margin(1e-12));
   // On the singular set: straight to the exit point, nonzero.
   const IntegratorInputd u = EscapeLawd::evaluate(g, IntegratorStated(0, 0, 3));
   CHECK(u.norm() > 0);
@@ -445,4 +469,55 @@ TEST_CASE("settle updates latch the goal only after consecutive updates within t
   CHECK_FALSE(loop.goal_reached());
   loop.update(0.05, in);
   CHECK(loop.goal_reached());
+  // reset() forgets the count too: two updates within, a reset, one more is not three.
+  loop.reset();
+  loop.update(0, in);
+  loop.update(0.01, in);
+  loop.reset();
+  loop.update(0.02, in);
+  CHECK_FALSE(loop.goal_reached());
+}
+
+TEST_CASE("practical dynamic reference can be braked to rest at the goal", "[practical]") {
+  // At rest, F = m b v_ref and N = I b w_ref (when not clamped): the reference speeds are at most
+  // sqrt(2 beta a d) and sqrt(2 beta alpha |theta|) (section 10), and those bounds do bind.
+  auto gen = test_support::rng(18);
+  const PracticalDynamicParamsd p;
+  const PracticalDynamicControllerd controller(p);
+  const double a = p.braking_fraction * p.max_force / p.model.mass;
+  const double alpha = p.braking_fraction * p.max_torque / p.model.inertia;
+  int speed_binds = 0, turn_binds = 0;
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int i = 0; i < 5000; ++i) {
+    const double d = 0.002 + 0.2 * unit(gen), bearing = 2 * kPi * unit(gen);
+    DynamicStated s;
+    s << d * std::cos(bearing), d * std::sin(bearing), 2 * unit(gen) - 1, 0, 0;
+    const Wrenchd w = controller.compute(s).input;
+    const double v_ref = w[0] / (p.model.mass * p.speed_bandwidth);
+    const double w_ref = w[1] / (p.model.inertia * p.turn_bandwidth);
+    const double speed_bound = std::sqrt(2 * a * d),
+                 turn_bound = std::sqrt(2 * alpha * std::abs(s[2]));
+    CHECK(std::abs(v_ref) <= speed_bound * (1 + 1e-9));
+    CHECK(std::abs(w_ref) <= turn_bound * (1 + 1e-9));
+    speed_binds += std::abs(v_ref) > 0.999 * speed_bound ? 1 : 0;
+    turn_binds += std::abs(w_ref) > 0.999 * turn_bound ? 1 : 0;
+  }
+  CHECK(speed_binds > 50);
+  CHECK(turn_binds > 50);
+}
+
+TEST_CASE("floored switch compares x3 with eta bar times the floored radius", "[practical]") {
+  // r = 0.5, r_f = 0.1: the escape from |x3| >= 4 sqrt(0.26) = 2.0396 on.
+  CHECK(select_law_floored(IntegratorStated(0.3, 0.4, 2.03), 4.0, 0.1) == Law::kInvariant);
+  CHECK(select_law_floored(IntegratorStated(0.3, 0.4, 2.05), 4.0, 0.1) == Law::kSingularity);
+  CHECK(select_law_floored(IntegratorStated(0.3, 0.4, -2.05), 4.0, 0.1) == Law::kSingularity);
+  // Without a floor it is the paper's rule, D∞ included; the origin selects the invariant law.
+  CHECK(select_law_floored(IntegratorStated(0, 0, 1), 4.0, 0.0) == Law::kSingularity);
+  CHECK(select_law_floored(IntegratorStated(0, 0, 0), 4.0, 0.0) == Law::kInvariant);
+  CHECK(select_law_floored(IntegratorStated(0, 0, 0), 4.0, 0.1) == Law::kInvariant);
+  auto gen = test_support::rng(19);
+  for (int i = 0; i < 1000; ++i) {
+    const auto x = test_support::uniform<IntegratorStated>(gen, -2, 2);
+    CHECK(select_law_floored(x, 3.0, 0.0) == select_law(x, 3.0));
+  }
 }

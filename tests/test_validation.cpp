@@ -16,6 +16,8 @@
 #include "unicycle_control/dynamic_controller.hpp"
 #include "unicycle_control/dynamic_model.hpp"
 #include "unicycle_control/kinematic_controller.hpp"
+#include "unicycle_control/practical_controller.hpp"
+#include "unicycle_control/practical_tuning.hpp"
 #include "unicycle_control/sampled_simulation.hpp"
 #include "unicycle_control/simulation.hpp"
 #include "unicycle_control/sufficient_conditions.hpp"
@@ -160,6 +162,89 @@ std::vector<Field<S>> all_fields() {
                       o.duration = v;
                       o.validate();
                     }});
+  const auto practical = [](auto setter) {
+    return [setter](S value) {
+      PracticalKinematicParams<S> p;
+      setter(p, value);
+      PracticalKinematicController<S> c(p);
+    };
+  };
+  using PK = PracticalKinematicParams<S>;
+  fields.push_back(
+      {"FlooredInvariantGains::k1", practical([](PK& p, S v) { p.invariant.k1 = v; })});
+  fields.push_back(
+      {"FlooredInvariantGains::k2", practical([](PK& p, S v) { p.invariant.k2 = v; })});
+  fields.push_back({"EscapeGains::rate", practical([](PK& p, S v) { p.singularity.rate = v; })});
+  fields.push_back(
+      {"EscapeGains::eta_exit", practical([](PK& p, S v) { p.singularity.eta_exit = v; })});
+  fields.push_back({"EscapeGains::max_heading_change",
+                    practical([](PK& p, S v) { p.singularity.max_heading_change = v; })});
+  fields.push_back(
+      {"PracticalKinematicParams::eta_bar", practical([](PK& p, S v) { p.eta_bar = v; })});
+  fields.push_back(
+      {"PracticalKinematicParams::max_speed", practical([](PK& p, S v) { p.max_speed = v; })});
+  fields.push_back({"PracticalKinematicParams::max_turn_rate",
+                    practical([](PK& p, S v) { p.max_turn_rate = v; })});
+  const auto practical_dynamic = [](auto setter) {
+    return [setter](S value) {
+      PracticalDynamicParams<S> p;
+      setter(p, value);
+      PracticalDynamicController<S> c(p);
+    };
+  };
+  using PD = PracticalDynamicParams<S>;
+  fields.push_back({"PracticalDynamicParams::speed_bandwidth",
+                    practical_dynamic([](PD& p, S v) { p.speed_bandwidth = v; })});
+  fields.push_back({"PracticalDynamicParams::turn_bandwidth",
+                    practical_dynamic([](PD& p, S v) { p.turn_bandwidth = v; })});
+  fields.push_back({"PracticalDynamicParams::max_force",
+                    practical_dynamic([](PD& p, S v) { p.max_force = v; })});
+  fields.push_back({"PracticalDynamicParams::max_torque",
+                    practical_dynamic([](PD& p, S v) { p.max_torque = v; })});
+  fields.push_back({"PracticalDynamicParams::braking_fraction",
+                    practical_dynamic([](PD& p, S v) { p.braking_fraction = v; })});
+  fields.push_back({"DynamicModelParams::mass",
+                    practical_dynamic([](PD& p, S v) { p.model.mass = v; })});
+  fields.push_back({"PracticalKinematicParams::max_speed",
+                    practical_dynamic([](PD& p, S v) { p.kinematic.max_speed = v; })});
+  const auto kinematic_robot = [](auto setter) {
+    return [setter](S value) {
+      KinematicRobot<S> r;
+      setter(r, value);
+      tune_practical(r);
+    };
+  };
+  using KR = KinematicRobot<S>;
+  fields.push_back(
+      {"KinematicRobot::max_speed", kinematic_robot([](KR& r, S v) { r.max_speed = v; })});
+  fields.push_back({"KinematicRobot::max_turn_rate",
+                    kinematic_robot([](KR& r, S v) { r.max_turn_rate = v; })});
+  fields.push_back({"KinematicRobot::control_period",
+                    kinematic_robot([](KR& r, S v) { r.control_period = v; })});
+  const auto dynamic_robot = [](auto setter) {
+    return [setter](S value) {
+      DynamicRobot<S> r;
+      setter(r, value);
+      tune_practical(r);
+    };
+  };
+  using DR = DynamicRobot<S>;
+  fields.push_back(
+      {"DynamicRobot::max_force", dynamic_robot([](DR& r, S v) { r.max_force = v; })});
+  fields.push_back(
+      {"DynamicRobot::max_torque", dynamic_robot([](DR& r, S v) { r.max_torque = v; })});
+  fields.push_back(
+      {"DynamicRobot::max_speed", dynamic_robot([](DR& r, S v) { r.max_speed = v; })});
+  fields.push_back(
+      {"DynamicRobot::max_turn_rate", dynamic_robot([](DR& r, S v) { r.max_turn_rate = v; })});
+  fields.push_back(
+      {"DynamicRobot::control_period", dynamic_robot([](DR& r, S v) { r.control_period = v; })});
+  fields.push_back(
+      {"DynamicModelParams::inertia", dynamic_robot([](DR& r, S v) { r.model.inertia = v; })});
+  fields.push_back({"SafetyGuard::max_distance_ratio",
+                    loop([](LP& p, VL&, S v) { p.safety = SafetyGuard<S>{}; p.safety->max_distance_ratio = v; })});
+  fields.push_back({"SafetyGuard::max_heading_change",
+                    loop([](LP& p, VL&, S v) { p.safety = SafetyGuard<S>{}; p.safety->max_heading_change = v; })});
   return fields;
 }
 
@@ -184,7 +269,10 @@ TEMPLATE_TEST_CASE("every parameter rejects non-finite zero and negative values"
                                          "DynamicModelParams", "VelocityTrackingParams",
                                          "WrenchLimits", "VelocityLimits",
                                          "DifferentialDriveParams", "GoalTolerance",
-                                         "SampledSimulationOptions", "SimulationOptions"});
+                                         "SampledSimulationOptions", "SimulationOptions",
+                                         "FlooredInvariantGains", "EscapeGains",
+                                         "PracticalKinematicParams", "PracticalDynamicParams",
+                                         "KinematicRobot", "DynamicRobot", "SafetyGuard"});
   for (const auto& field : fields) {
     for (const auto& [value, text] : bad) {
       INFO(field.name << " = " << text);
@@ -200,9 +288,19 @@ TEMPLATE_TEST_CASE("every parameter rejects non-finite zero and negative values"
       }
       CHECK(threw);
     }
-    // The boundary: 0 is rejected above; the smallest and the largest positive values are valid.
-    CHECK_NOTHROW(field.construct_with(std::numeric_limits<S>::denorm_min()));
-    if (field.name != "SampledSimulationOptions::physics_dt") {  // must stay under control_period
+    // The boundary: 0 is rejected above; the smallest and the largest positive values are valid,
+    // except where another field bounds this one (tested with the practical mode).
+    const std::set<std::string> below_another{"PracticalKinematicParams::eta_bar"};
+    const std::set<std::string> above_another{
+        "SampledSimulationOptions::physics_dt",        // ≤ control_period
+        "EscapeGains::eta_exit",                       // < eta_bar
+        "PracticalDynamicParams::braking_fraction",    // ≤ 1
+        "KinematicRobot::control_period",              // the tuner's gains 0.5 / (3 T) > 0
+        "DynamicRobot::control_period"};
+    if (below_another.count(field.name) == 0) {
+      CHECK_NOTHROW(field.construct_with(std::numeric_limits<S>::denorm_min()));
+    }
+    if (above_another.count(field.name) == 0) {
       CHECK_NOTHROW(field.construct_with(std::numeric_limits<S>::max()));
     }
   }
@@ -239,6 +337,31 @@ TEMPLATE_TEST_CASE("eta hysteresis accepts zero and rejects negative and non-fin
     CHECK_THROWS_WITH(kinematic(bad), Contains("KinematicControllerParams::eta_hysteresis"));
     CHECK_THROWS_WITH(dynamic(bad), Contains("DynamicControllerParams::eta_hysteresis"));
     CHECK_THROWS_WITH(tracked(bad), Contains("KinematicControllerParams::eta_hysteresis"));
+  }
+}
+
+TEMPLATE_TEST_CASE("practical hysteresis and noise floor accept zero and reject the rest",
+                   "[validation]", float, double) {
+  using S = TestType;
+  const auto hysteresis = [](S h) {
+    PracticalKinematicParams<S> p;
+    p.eta_hysteresis = h;
+    PracticalKinematicController<S> c(p);
+  };
+  const auto floor = [](S f) {
+    PracticalDynamicParams<S> p;
+    p.kinematic.invariant.noise_floor = f;
+    PracticalDynamicController<S> c(p);
+  };
+  for (S ok : {S(0), S(-0.0), std::numeric_limits<S>::max()}) {
+    CHECK_NOTHROW(hysteresis(ok));
+    CHECK_NOTHROW(floor(ok));
+  }
+  for (S bad : {-std::numeric_limits<S>::denorm_min(), S(-1), std::numeric_limits<S>::quiet_NaN(),
+                std::numeric_limits<S>::infinity()}) {
+    using Catch::Matchers::Contains;
+    CHECK_THROWS_WITH(hysteresis(bad), Contains("PracticalKinematicParams::eta_hysteresis"));
+    CHECK_THROWS_WITH(floor(bad), Contains("FlooredInvariantGains::noise_floor"));
   }
 }
 
