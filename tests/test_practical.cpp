@@ -170,7 +170,8 @@ TEST_CASE("escape law grows r and never grows the magnitude of x3", "[practical]
   // Far away, a is capped at a_max and b takes the rest: x3 = 40: rho = 20.
   const Eigen::Vector2d p40 = EscapeLawd::exit_point(g, IntegratorStated(0, 0, -40));
   CHECK(p40[0] == Approx(g.max_heading_change).margin(1e-15));
-  CHECK(p40[1] == Approx(-std::sqrt(400 - g.max_heading_change * g.max_heading_change)).margin(1e-12));
+  CHECK(p40[1] ==
+        Approx(-std::sqrt(400 - g.max_heading_change * g.max_heading_change)).margin(1e-12));
   // On the singular set: straight to the exit point, nonzero.
   const IntegratorInputd u = EscapeLawd::evaluate(g, IntegratorStated(0, 0, 3));
   CHECK(u.norm() > 0);
@@ -476,6 +477,10 @@ TEST_CASE("settle updates latch the goal only after consecutive updates within t
   loop.reset();
   loop.update(0.02, in);
   CHECK_FALSE(loop.goal_reached());
+  loop.update(0.03, in);
+  CHECK_FALSE(loop.goal_reached());  // two since the reset
+  loop.update(0.04, in);
+  CHECK(loop.goal_reached());
 }
 
 TEST_CASE("practical dynamic reference can be braked to rest at the goal", "[practical]") {
@@ -520,4 +525,36 @@ TEST_CASE("floored switch compares x3 with eta bar times the floored radius", "[
     const auto x = test_support::uniform<IntegratorStated>(gen, -2, 2);
     CHECK(select_law_floored(x, 3.0, 0.0) == select_law(x, 3.0));
   }
+}
+
+TEST_CASE("safety guard trips just beyond its bounds and not before", "[practical]") {
+  ControlLoopParamsd lp;
+  lp.safety = SafetyGuardd{};
+  lp.safety->max_heading_change = 1.0;
+  // Start 2 m from the goal: the bound is 3 x 2 m = 6 m, inclusive.
+  ControlLoop<KinematicControllerd> loop(KinematicControllerParamsd{}, lp);
+  loop.update(0, Posed(2, 0, 0.5));
+  CHECK(loop.update(0.01, Posed(6, 0, 0.5)).status != LoopStatus::kSafetyStop);
+  CHECK(loop.update(0.02, Posed(0, -6, 0.5)).status != LoopStatus::kSafetyStop);
+  // Heading: 1 rad from the start's 0.5 rad, inclusive, either way.
+  CHECK(loop.update(0.03, Posed(1, 0, 1.5)).status != LoopStatus::kSafetyStop);
+  CHECK(loop.update(0.04, Posed(1, 0, -0.5)).status != LoopStatus::kSafetyStop);
+  CHECK_FALSE(loop.safety_stopped());
+  CHECK(loop.update(0.05, Posed(6.001, 0, 0.5)).status == LoopStatus::kSafetyStop);
+  CHECK(loop.safety_stopped());
+  // Latched: back at the start it stays stopped, until reset().
+  CHECK(loop.update(0.06, Posed(2, 0, 0.5)).status == LoopStatus::kSafetyStop);
+  CHECK(loop.command().isZero());
+  loop.reset();
+  loop.update(0, Posed(2, 0, 0.5));
+  CHECK(loop.update(0.01, Posed(1, 0, 1.501)).status == LoopStatus::kSafetyStop);
+  // Within 1 m of the goal the scale is 1 m: 3 m away trips, 2.99 m does not.
+  loop.reset();
+  loop.update(0, Posed(0.5, 0, 0));
+  CHECK(loop.update(0.01, Posed(2.99, 0, 0)).status != LoopStatus::kSafetyStop);
+  CHECK(loop.update(0.02, Posed(0, 3.01, 0)).status == LoopStatus::kSafetyStop);
+  // Without a guard nothing trips.
+  ControlLoop<KinematicControllerd> free_loop;
+  free_loop.update(0, Posed(2, 0, 0.5));
+  CHECK(free_loop.update(0.01, Posed(600, 0, 50)).status != LoopStatus::kSafetyStop);
 }

@@ -130,3 +130,33 @@ TEST_CASE("runs too long to record are refused naming the step and the count", "
           [](double, const Posed&, const Velocityd& c) { return c; }, [](const auto&) {}),
       Contains("SampledSimulationOptions::physics_dt"));
 }
+
+TEST_CASE("run continuous hands simulate's records to an observer and keeps none", "[simulation]") {
+  const DynamicModeld model;
+  const DynamicControllerd controller;
+  DynamicStated start;
+  start << 0, 2, 0, 0, 0;
+  SimulationOptionsd options;
+  options.dt = 1e-3;
+  options.duration = 12;
+  const auto recorded = simulate(model, controller, start, options);
+  std::size_t i = 0;
+  bool same = true;
+  const DynamicStated end = run_continuous(
+      model, controller, start, options, [&](const Record<DynamicStated, Wrenchd>& r) {
+        const auto& s = recorded.samples[std::min(i, recorded.samples.size() - 1)];
+        same = same && i < recorded.samples.size() && r.t == s.t && r.state == s.state &&
+               r.command == s.command && r.applied == s.applied && r.law == s.law &&
+               r.status == s.status;
+        ++i;
+      });
+  CHECK(same);
+  CHECK(i == recorded.samples.size());
+  CHECK(end == recorded.samples.back().state);
+  // Beyond what simulate() may record, but counted: refused only past 9e15 steps.
+  options.dt = 1e-300;
+  options.duration = 1;
+  CHECK_THROWS_WITH(
+      run_continuous(model, controller, start, options, [](const auto&) {}),
+      Catch::Contains("SimulationOptions::dt") && Catch::Contains("9000000000000000 allowed"));
+}

@@ -203,8 +203,8 @@ std::vector<Field<S>> all_fields() {
                     practical_dynamic([](PD& p, S v) { p.max_torque = v; })});
   fields.push_back({"PracticalDynamicParams::braking_fraction",
                     practical_dynamic([](PD& p, S v) { p.braking_fraction = v; })});
-  fields.push_back({"DynamicModelParams::mass",
-                    practical_dynamic([](PD& p, S v) { p.model.mass = v; })});
+  fields.push_back(
+      {"DynamicModelParams::mass", practical_dynamic([](PD& p, S v) { p.model.mass = v; })});
   fields.push_back({"PracticalKinematicParams::max_speed",
                     practical_dynamic([](PD& p, S v) { p.kinematic.max_speed = v; })});
   const auto kinematic_robot = [](auto setter) {
@@ -217,8 +217,8 @@ std::vector<Field<S>> all_fields() {
   using KR = KinematicRobot<S>;
   fields.push_back(
       {"KinematicRobot::max_speed", kinematic_robot([](KR& r, S v) { r.max_speed = v; })});
-  fields.push_back({"KinematicRobot::max_turn_rate",
-                    kinematic_robot([](KR& r, S v) { r.max_turn_rate = v; })});
+  fields.push_back(
+      {"KinematicRobot::max_turn_rate", kinematic_robot([](KR& r, S v) { r.max_turn_rate = v; })});
   fields.push_back({"KinematicRobot::control_period",
                     kinematic_robot([](KR& r, S v) { r.control_period = v; })});
   const auto dynamic_robot = [](auto setter) {
@@ -229,22 +229,24 @@ std::vector<Field<S>> all_fields() {
     };
   };
   using DR = DynamicRobot<S>;
-  fields.push_back(
-      {"DynamicRobot::max_force", dynamic_robot([](DR& r, S v) { r.max_force = v; })});
+  fields.push_back({"DynamicRobot::max_force", dynamic_robot([](DR& r, S v) { r.max_force = v; })});
   fields.push_back(
       {"DynamicRobot::max_torque", dynamic_robot([](DR& r, S v) { r.max_torque = v; })});
-  fields.push_back(
-      {"DynamicRobot::max_speed", dynamic_robot([](DR& r, S v) { r.max_speed = v; })});
+  fields.push_back({"DynamicRobot::max_speed", dynamic_robot([](DR& r, S v) { r.max_speed = v; })});
   fields.push_back(
       {"DynamicRobot::max_turn_rate", dynamic_robot([](DR& r, S v) { r.max_turn_rate = v; })});
   fields.push_back(
       {"DynamicRobot::control_period", dynamic_robot([](DR& r, S v) { r.control_period = v; })});
   fields.push_back(
       {"DynamicModelParams::inertia", dynamic_robot([](DR& r, S v) { r.model.inertia = v; })});
-  fields.push_back({"SafetyGuard::max_distance_ratio",
-                    loop([](LP& p, VL&, S v) { p.safety = SafetyGuard<S>{}; p.safety->max_distance_ratio = v; })});
-  fields.push_back({"SafetyGuard::max_heading_change",
-                    loop([](LP& p, VL&, S v) { p.safety = SafetyGuard<S>{}; p.safety->max_heading_change = v; })});
+  fields.push_back({"SafetyGuard::max_distance_ratio", loop([](LP& p, VL&, S v) {
+                      p.safety = SafetyGuard<S>{};
+                      p.safety->max_distance_ratio = v;
+                    })});
+  fields.push_back({"SafetyGuard::max_heading_change", loop([](LP& p, VL&, S v) {
+                      p.safety = SafetyGuard<S>{};
+                      p.safety->max_heading_change = v;
+                    })});
   return fields;
 }
 
@@ -263,16 +265,27 @@ TEMPLATE_TEST_CASE("every parameter rejects non-finite zero and negative values"
   // The table covers every parameter struct of the library.
   std::set<std::string> structs;
   for (const auto& field : fields) structs.insert(field.name.substr(0, field.name.find("::")));
-  CHECK(structs == std::set<std::string>{"KinematicInvariantGains", "KinematicSingularityGains",
-                                         "DynamicInvariantGains", "DynamicSingularityGains",
-                                         "KinematicControllerParams", "DynamicControllerParams",
-                                         "DynamicModelParams", "VelocityTrackingParams",
-                                         "WrenchLimits", "VelocityLimits",
-                                         "DifferentialDriveParams", "GoalTolerance",
-                                         "SampledSimulationOptions", "SimulationOptions",
-                                         "FlooredInvariantGains", "EscapeGains",
-                                         "PracticalKinematicParams", "PracticalDynamicParams",
-                                         "KinematicRobot", "DynamicRobot", "SafetyGuard"});
+  CHECK(structs == std::set<std::string>{"KinematicInvariantGains",
+                                         "KinematicSingularityGains",
+                                         "DynamicInvariantGains",
+                                         "DynamicSingularityGains",
+                                         "KinematicControllerParams",
+                                         "DynamicControllerParams",
+                                         "DynamicModelParams",
+                                         "VelocityTrackingParams",
+                                         "WrenchLimits",
+                                         "VelocityLimits",
+                                         "DifferentialDriveParams",
+                                         "GoalTolerance",
+                                         "SampledSimulationOptions",
+                                         "SimulationOptions",
+                                         "FlooredInvariantGains",
+                                         "EscapeGains",
+                                         "PracticalKinematicParams",
+                                         "PracticalDynamicParams",
+                                         "KinematicRobot",
+                                         "DynamicRobot",
+                                         "SafetyGuard"});
   for (const auto& field : fields) {
     for (const auto& [value, text] : bad) {
       INFO(field.name << " = " << text);
@@ -292,10 +305,10 @@ TEMPLATE_TEST_CASE("every parameter rejects non-finite zero and negative values"
     // except where another field bounds this one (tested with the practical mode).
     const std::set<std::string> below_another{"PracticalKinematicParams::eta_bar"};
     const std::set<std::string> above_another{
-        "SampledSimulationOptions::physics_dt",        // ≤ control_period
-        "EscapeGains::eta_exit",                       // < eta_bar
-        "PracticalDynamicParams::braking_fraction",    // ≤ 1
-        "KinematicRobot::control_period",              // the tuner's gains 0.5 / (3 T) > 0
+        "SampledSimulationOptions::physics_dt",      // ≤ control_period
+        "EscapeGains::eta_exit",                     // < eta_bar
+        "PracticalDynamicParams::braking_fraction",  // ≤ 1
+        "KinematicRobot::control_period",            // the tuner's gains 0.5 / (3 T) > 0
         "DynamicRobot::control_period"};
     if (below_another.count(field.name) == 0) {
       CHECK_NOTHROW(field.construct_with(std::numeric_limits<S>::denorm_min()));
@@ -434,6 +447,13 @@ TEST_CASE("Table 1 values are reachable by name and are the defaults", "[validat
 
 TEST_CASE("documented defaults of every parameter struct", "[validation]") {
   // The values the headers' and README's documentation promise (Table 1 is checked above).
+  const SafetyGuardd guard;  // 3 x the start distance, 2 turns
+  CHECK(guard.max_distance_ratio == 3.0);
+  CHECK(guard.max_heading_change == 4 * 3.141592653589793);
+  const ControlLoopParamsd loop_params;
+  CHECK(loop_params.settle_updates == 1);
+  CHECK_FALSE(loop_params.safety.has_value());
+  CHECK_FALSE(loop_params.stop_at_goal);
   const DifferentialDriveParamsd drive;
   CHECK(drive.wheel_radius == 0.1);
   CHECK(drive.track_width == 0.5);

@@ -99,31 +99,70 @@ UNICYCLE_CONTROL_INLINE StepResult<typename Model::State, typename Model::Input>
   }
 }
 
+namespace detail {
+
+// The loop of run_continuous() and simulate(): @p steps closed-loop RK4 steps, each sample to
+// @p observe, the last one (at steps dt) too.
+template <typename Model, typename Controller, typename Observe>
+typename Model::State run_continuous_steps(
+    const Model& model, const Controller& controller, const typename Model::State& initial,
+    const SimulationOptions<typename Model::State::Scalar>& options, long steps,
+    Observe&& observe) {
+  using State = typename Model::State;
+  using Input = typename Model::Input;
+  using Scalar = typename State::Scalar;
+  State state = initial;
+  for (long k = 0; k < steps; ++k) {
+    const Scalar t = Scalar(k) * options.dt;  // no accumulated rounding in t
+    const auto step = closed_loop_step(model, controller, state, t, options.dt);
+    observe(Record<State, Input>{t, state, step.output.input, step.output.input, step.output.law,
+                                 LoopStatus::kRunning});
+    state = step.next;
+  }
+  const ControlOutput<Input> last = controller.compute(state);
+  observe(Record<State, Input>{Scalar(steps) * options.dt, state, last.input, last.input, last.law,
+                               LoopStatus::kRunning});
+  return state;
+}
+
+}  // namespace detail
+
+/// @brief Runs @p controller on @p model from @p initial for options.duration seconds and hands
+/// each sample to @p observe instead of keeping it (as odeint's integrate_const takes an
+/// observer): memory is constant whatever the duration.
+/// @param observe callable `observe(const Record<State, Input>&)`, at t = 0, dt, ..., n dt with
+/// n = round(duration / dt)
+/// @return the state at n dt
+/// @throws InvalidParameter if @p options is invalid or n exceeds 9e15 (where a double still
+/// counts exactly).
+template <typename Model, typename Controller, typename Observe>
+typename Model::State run_continuous(
+    const Model& model, const Controller& controller, const typename Model::State& initial,
+    const SimulationOptions<typename Model::State::Scalar>& options, Observe&& observe) {
+  options.validate();
+  return detail::run_continuous_steps(
+      model, controller, initial, options,
+      detail::checked_step_count("SimulationOptions::dt", options.dt, options.duration, 9e15),
+      observe);
+}
+
 /// @brief Simulates @p controller on @p model from @p initial for options.duration seconds.
 /// @return samples at t = 0, dt, ..., n dt with n = round(duration / dt)
-/// @throws InvalidParameter if @p options is invalid.
+/// @throws InvalidParameter if @p options is invalid, or n + 1 exceeds kMaxRecordedSamples.
 template <typename Model, typename Controller>
 Trajectory<typename Model::State, typename Model::Input> simulate(
     const Model& model, const Controller& controller, const typename Model::State& initial,
     const SimulationOptions<typename Model::State::Scalar>& options) {
   using State = typename Model::State;
-  using Scalar = typename State::Scalar;
+  using Input = typename Model::Input;
   options.validate();
   const long steps = detail::checked_step_count("SimulationOptions::dt", options.dt,
                                                 options.duration, kMaxRecordedSamples - 1);
-  Trajectory<State, typename Model::Input> trajectory;
+  Trajectory<State, Input> trajectory;
   trajectory.samples.reserve(static_cast<std::size_t>(steps) + 1);
-  State state = initial;
-  for (long k = 0; k < steps; ++k) {
-    const Scalar t = Scalar(k) * options.dt;  // no accumulated rounding in t
-    const auto step = closed_loop_step(model, controller, state, t, options.dt);
-    trajectory.samples.push_back(
-        {t, state, step.output.input, step.output.input, step.output.law, LoopStatus::kRunning});
-    state = step.next;
-  }
-  const ControlOutput<typename Model::Input> last = controller.compute(state);
-  trajectory.samples.push_back(
-      {Scalar(steps) * options.dt, state, last.input, last.input, last.law, LoopStatus::kRunning});
+  detail::run_continuous_steps(
+      model, controller, initial, options, steps,
+      [&](const Record<State, Input>& record) { trajectory.samples.push_back(record); });
   return trajectory;
 }
 
