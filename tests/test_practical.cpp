@@ -124,6 +124,14 @@ TEST_CASE("floored invariant law is law 6 with no floor and keeps r decaying at 
   }
   g.noise_floor = 0.4;
   CHECK(FlooredInvariantLawd::evaluate(g, IntegratorStated(0, 0, 5)).isZero());
+  // The smallest floor that counts: r_f² = DBL_MIN exactly takes the floored formula, which at
+  // r² far below it is not law (6)'s cut-off (zero singular term).
+  g.noise_floor = std::ldexp(1.0, -511);
+  const IntegratorStated tiny(std::ldexp(1.0, -520), 0, 1);
+  const double denominator = tiny[0] * tiny[0] + std::ldexp(1.0, -1022);
+  const IntegratorInputd u = FlooredInvariantLawd::evaluate(g, tiny);
+  CHECK(u[1] == -g.k1 * tiny[1] - g.k2 * (tiny[2] * (tiny[0] / denominator)));
+  CHECK(u[1] != KinematicInvariantLawd::evaluate({g.k1, g.k2}, tiny)[1]);
 }
 
 TEST_CASE("escape law grows r and never grows the magnitude of x3", "[practical]") {
@@ -163,6 +171,10 @@ TEST_CASE("escape law grows r and never grows the magnitude of x3", "[practical]
   const Eigen::Vector2d small = EscapeLawd::exit_point(g, IntegratorStated(0.01, 0, 0.1));
   CHECK(small[0] < 0);
   CHECK(small[1] < 0);
+  // The sides of the cross product weighed by both coordinates of p: x1 p2 = 1.30 lies between
+  // x2 = 1 and x2 a = 1.57, so only the true cross product (negative) picks +p.
+  const double amax = g.max_heading_change, bfar = std::sqrt(400 - amax * amax);
+  CHECK(EscapeLawd::exit_point(g, IntegratorStated(0.065, 1, 40)) == Eigen::Vector2d(amax, bfar));
   // Exactly known values: x3 = 4, eta_e = 2: rho = 2, a = sqrt 2 (below pi/2), b = sqrt 2.
   const Eigen::Vector2d p4 = EscapeLawd::exit_point(g, IntegratorStated(0, 0, 4));
   CHECK(p4[0] == Approx(std::sqrt(2.0)).margin(1e-15));
@@ -226,6 +238,15 @@ TEST_CASE("practical start heading turns the other way round only into the invar
     CHECK(std::abs(singularity_measure(to_integrator(turned))) < p.eta_bar);
   }
   CHECK(shifted > 20);
+  // On the boundary |η| = η̄ exactly the start is not in the invariant region, so the turn the
+  // other way round is taken (the pose was found by walking y in ulps; with another libm's sin
+  // and cos η may miss 4 by an ulp, and the check is skipped).
+  const Posed boundary(-1, -5.635921016775117, 3.0);
+  if (std::abs(singularity_measure(to_integrator(boundary))) == 4.0) {
+    CHECK(controller.start_heading(boundary) == 3.0 - 2 * 3.141592653589793);
+  } else {
+    WARN("eta at the boundary pose is not exactly 4 with this libm; check skipped");
+  }
   // The paper's controllers take the heading as given.
   CHECK(KinematicControllerd().start_heading(Posed(1, 2, 3)) == 3);
 }

@@ -1,6 +1,6 @@
 /// @file
 /// @brief The practical mode of the switched controllers, for limited, sampled robots: the
-/// invariant-manifold law (6) converges, the bounded escape law (escape_law.hpp) replaces the
+/// invariant-manifold law (6) converges, the bounded escape law (practical_laws.hpp) replaces the
 /// singularity law (7), and the command is scaled into the robot's limits along its direction,
 /// which keeps the path of the continuous-time closed loop (docs/derivations.md, section 10).
 /// On the dynamic robot the same (v, ω) is tracked with the model's m and I.

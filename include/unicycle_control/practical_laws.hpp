@@ -110,8 +110,8 @@ struct EscapeGains {
 /// Law (7) pushes r up exponentially and, through its constant term, moves x3 as well; on a
 /// limited, sampled robot that overshoots by turns and metres. Here, with x̂ = (x1, x2)/r and
 /// x̂⊥ = (−x2, x1)/r: u = k_e (ρ − r) x̂ + β x̂⊥, so ṙ = k_e (ρ − r) > 0 and ẋ3 = r β, where β
-/// turns x̂ towards the exit point p = σ (a, sgn(x3) b) (a = min(ρ/√2, a_max), b = √(ρ² − a²),
-/// σ = ±1 the side that turning so reaches) only when that shrinks |x3| (0 otherwise). So |η| falls
+/// turns x̂ towards the exit point p = σ (a, sgn(x3) b) (a = min(ρ/√2, a_max), b = √(ρ² − a²)),
+/// σ = ±1 the side reached by turning the way that shrinks |x3|. So |η| falls
 /// strictly and crosses η̄ > η_e at r ≤ |x3(0)| / η̄: bounded, unlike (7). At p, x1 x2 has the
 /// sign of x3, so the lateral offset z3 = (x1 x2 − x3)/2 is smaller than at the start. On D∞,
 /// u = k_e p. Finite for every finite input, and nonzero on D∞.
@@ -165,10 +165,10 @@ class EscapeLaw {
     }
     const Scalar r = sqrt(r2);
     const Scalar rho = sqrt(p[0] * p[0] + p[1] * p[1]);
-    // Radial: r grows to ρ. Across: towards p, only where that shrinks |x3| (ẋ3 = r β).
+    // Radial: r grows to ρ. Across: towards p; σ makes x1 p2 − x2 p1 of the sign opposite to x3
+    // (or 0), so ẋ3 = r β never grows |x3|.
     const Scalar alpha = gains.rate * (rho - r);
-    const Scalar cross = (x[0] * p[1] - x[1] * p[0]) / r;
-    const Scalar beta = (cross < Scalar(0)) == (x[2] > Scalar(0)) ? gains.rate * cross : Scalar(0);
+    const Scalar beta = gains.rate * (x[0] * p[1] - x[1] * p[0]) / r;
     return Input((alpha * x[0] - beta * x[1]) / r, (alpha * x[1] + beta * x[0]) / r);
   }
 

@@ -65,16 +65,12 @@ template <typename Scalar>
 PracticalKinematicParams<Scalar> tune_practical(const KinematicRobot<Scalar>& robot) {
   using std::min;
   robot.validate();
-  PracticalKinematicParams<Scalar> p;
+  PracticalKinematicParams<Scalar> p;  // η̄, η_e, h, a_max and r_f: the defaults
   const Scalar k1 =
       min(robot.max_turn_rate, Scalar(kMaxGainPeriod) / (Scalar(3) * robot.control_period));
   p.invariant.k1 = k1;
   p.invariant.k2 = Scalar(3) * k1;
-  p.invariant.noise_floor = Scalar(0.1);
   p.singularity.rate = Scalar(3) * k1;
-  p.singularity.eta_exit = Scalar(2);
-  p.eta_bar = Scalar(4);
-  p.eta_hysteresis = Scalar(2);
   p.max_speed = robot.max_speed;
   p.max_turn_rate = robot.max_turn_rate;
   p.validate();
@@ -91,7 +87,7 @@ template <typename Scalar>
 PracticalDynamicParams<Scalar> tune_practical(const DynamicRobot<Scalar>& robot) {
   using std::min;
   robot.validate();
-  PracticalDynamicParams<Scalar> p;
+  PracticalDynamicParams<Scalar> p;  // β: the default
   KinematicRobot<Scalar> reference;
   reference.max_speed = robot.max_speed;
   reference.max_turn_rate = robot.max_turn_rate;
@@ -104,7 +100,6 @@ PracticalDynamicParams<Scalar> tune_practical(const DynamicRobot<Scalar>& robot)
   p.turn_bandwidth = bandwidth;
   p.max_force = robot.max_force;
   p.max_torque = robot.max_torque;
-  p.braking_fraction = Scalar(0.5);
   p.validate();
   return p;
 }
