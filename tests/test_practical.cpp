@@ -184,6 +184,11 @@ TEST_CASE("escape law grows r and never grows the magnitude of x3", "[practical]
   CHECK(p40[0] == Approx(g.max_heading_change).margin(1e-15));
   CHECK(p40[1] ==
         Approx(-std::sqrt(400 - g.max_heading_change * g.max_heading_change)).margin(1e-12));
+  // Far beyond any robot: ρ is capped so that ρ² cannot overflow, and the law stays finite.
+  for (const double x3 : {1e300, -1e300, 1e200}) {
+    CHECK(EscapeLawd::evaluate(g, IntegratorStated(0, 0, x3)).allFinite());
+    CHECK(EscapeLawd::evaluate(g, IntegratorStated(1, -1, x3)).allFinite());
+  }
   // On the singular set: straight to the exit point, nonzero.
   const IntegratorInputd u = EscapeLawd::evaluate(g, IntegratorStated(0, 0, 3));
   CHECK(u.norm() > 0);
@@ -337,6 +342,7 @@ TEST_CASE("practical tuner output meets the sufficient conditions and the limits
       heavy.model.mass = 3 * turn;
       heavy.model.inertia = 7;
       heavy.max_turn_rate = turn;
+      heavy.max_speed = 0.2 * turn;
       heavy.control_period = period;
       const PracticalDynamicParamsd d = tune_practical(heavy);
       CHECK(d.speed_bandwidth * period <= kMaxGainPeriod + 1e-12);
@@ -345,6 +351,9 @@ TEST_CASE("practical tuner output meets the sufficient conditions and the limits
       CHECK(d.model.mass == heavy.model.mass);
       CHECK(d.max_force == heavy.max_force);
       CHECK(d.kinematic.max_turn_rate == turn);
+      CHECK(d.kinematic.max_speed == heavy.max_speed);
+      CHECK(d.kinematic.invariant.k1 ==
+            tune_practical(KinematicRobotd{heavy.max_speed, turn, period}).invariant.k1);
     }
   }
   // The documented defaults are the tuner's output for the default robots.
@@ -370,6 +379,9 @@ TEST_CASE("practical tuner output meets the sufficient conditions and the limits
   KinematicRobotd bad;
   bad.control_period = 0;
   CHECK_THROWS_WITH(tune_practical(bad), Catch::Contains("KinematicRobot::control_period"));
+  DynamicRobotd light;
+  light.model.mass = -1;
+  CHECK_THROWS_WITH(light.validate(), Catch::Contains("DynamicModelParams::mass = -1"));
   DynamicRobotd worse;
   worse.max_torque = -1;
   CHECK_THROWS_WITH(tune_practical(worse), Catch::Contains("DynamicRobot::max_torque = -1"));

@@ -67,30 +67,22 @@ UNICYCLE_CONTROL_INLINE Velocity<Scalar> practical_velocity(const PowerForm<Scal
                     max_turn_rate, LimitMode::kPreserveDirection);
 }
 
-// θ itself if it starts in the invariant region (|η| < η̄); else θ + 2πk, k ∈ {−1, 0, 1} with
-// |θ + 2πk| ≤ 3π/2 (at most three quarters of a turn more) that starts in it, the one with the
-// smaller |η|; θ if none does. x2 does not
-// depend on k, x1 = θ + 2πk and x3 = −2 z3 + x1 x2: a robot facing away from the goal's heading
-// often starts inside the invariant region by turning the other way round (section 10).
+// θ itself if it starts in the invariant region (|η| < η̄); else θ ∓ 2π (towards zero) if that
+// starts in it and |θ ∓ 2π| ≤ 3π/2 (at most three quarters of a turn more); θ otherwise. x2 does
+// not depend on the 2π, x1 = θ ∓ 2π and x3 = −2 z3 + x1 x2 do: a robot facing away from the
+// goal's heading often starts inside the invariant region by turning the other way round
+// (section 10).
 template <typename Scalar>
 Scalar practical_start_heading(const Pose<Scalar>& pose, const Scalar& eta_bar) noexcept {
   using std::abs;
   const Scalar theta = pose[state_index::kTheta];
-  const auto pi = Scalar(EIGEN_PI);
-  Scalar best = theta;
-  Scalar best_eta = abs(singularity_measure(to_integrator(pose)));
-  if (best_eta < eta_bar) return theta;
-  for (const Scalar shift : {Scalar(2) * pi, Scalar(-2) * pi}) {
-    if (!(abs(theta + shift) <= Scalar(1.5) * pi)) continue;
-    Pose<Scalar> shifted = pose;
-    shifted[state_index::kTheta] = theta + shift;
-    const Scalar eta = abs(singularity_measure(to_integrator(shifted)));
-    if (eta < best_eta && eta < eta_bar) {
-      best_eta = eta;
-      best = theta + shift;
-    }
-  }
-  return best;
+  if (abs(singularity_measure(to_integrator(pose))) < eta_bar) return theta;
+  const auto turn = Scalar(2 * EIGEN_PI);
+  Pose<Scalar> other = pose;
+  other[state_index::kTheta] = theta > Scalar(0) ? theta - turn : theta + turn;
+  if (!(abs(other[state_index::kTheta]) <= Scalar(1.5 * EIGEN_PI))) return theta;
+  return abs(singularity_measure(to_integrator(other))) < eta_bar ? other[state_index::kTheta]
+                                                                  : theta;
 }
 
 }  // namespace detail
@@ -135,7 +127,7 @@ struct PracticalKinematicControllerSpec {
     return Input::Zero();
   }
 
-  /// @brief θ, or θ ± 2π where that starts with a smaller |η| outside the invariant region.
+  /// @brief θ, or θ ∓ 2π where that starts in the invariant region and θ does not.
   static Scalar start_heading(const State& pose, const Params& params) noexcept {
     return detail::practical_start_heading(pose, params.eta_bar);
   }
