@@ -46,7 +46,45 @@ install(FILES
   ${PROJECT_BINARY_DIR}/unicycle_controlConfig.cmake
   ${PROJECT_BINARY_DIR}/unicycle_controlConfigVersion.cmake
   DESTINATION ${UNICYCLE_CONTROL_CMAKE_DIR})
-install(FILES LICENSE DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/unicycle_control)
+install(FILES LICENSE DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/unicycle_control COMPONENT license)
+# pkg-config, for Meson and Make users: share/pkgconfig (the library is architecture-independent).
+configure_file(cmake/unicycle_control.pc.in ${PROJECT_BINARY_DIR}/unicycle_control.pc @ONLY)
+install(FILES ${PROJECT_BINARY_DIR}/unicycle_control.pc
+  DESTINATION ${CMAKE_INSTALL_DATADIR}/pkgconfig)
+
+# A Debian package of the installed files (`cpack -G DEB` in the build directory):
+# libunicycle-control-dev_<version>_all.deb: headers, CMake config, .pc, and the copyright file
+# where Debian wants it (instead of share/doc/unicycle_control/LICENSE).
+set(CPACK_PACKAGE_NAME libunicycle-control-dev)
+set(CPACK_PACKAGE_VENDOR "unicycle_control developers")
+set(CPACK_PACKAGE_DESCRIPTION "Kinematic and dynamic models of the unicycle, the transforms into the
+nonholonomic integrator and its extended double integrator, the paper's
+invariant-manifold and singularity controllers with the switch on eta, a
+practical mode for limited sampled robots, RK4 and closed-loop simulation.
+Needs only Eigen; ships a CMake package config and a pkg-config file.")
+set(CPACK_DEBIAN_PACKAGE_MAINTAINER "unicycle_control developers <unicycle-control@users.noreply.github.com>")
+set(CPACK_DEBIAN_PACKAGE_ARCHITECTURE all)
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "libeigen3-dev (>= 3.4)")
+set(CPACK_DEBIAN_PACKAGE_SECTION libdevel)
+set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_GENERATOR DEB)
+# Debian's copyright file and changelog, in the package's own doc directory: a component that a
+# plain `cmake --install` leaves out and the package takes in.
+set(debian_doc ${CMAKE_INSTALL_DATADIR}/doc/${CPACK_PACKAGE_NAME})
+configure_file(cmake/debian/changelog.in ${PROJECT_BINARY_DIR}/debian/changelog @ONLY)
+find_program(UNICYCLE_CONTROL_GZIP gzip)
+if(UNICYCLE_CONTROL_GZIP)
+  execute_process(COMMAND ${UNICYCLE_CONTROL_GZIP} -9nf ${PROJECT_BINARY_DIR}/debian/changelog)
+  install(FILES ${PROJECT_BINARY_DIR}/debian/changelog.gz DESTINATION ${debian_doc}
+    COMPONENT debian EXCLUDE_FROM_ALL)
+endif()
+install(FILES LICENSE DESTINATION ${debian_doc} RENAME copyright COMPONENT debian EXCLUDE_FROM_ALL)
+set(CPACK_COMPONENTS_ALL Unspecified debian)
+set(CPACK_DEB_COMPONENT_INSTALL ON)
+set(CPACK_COMPONENTS_GROUPING ALL_COMPONENTS_IN_ONE)
+include(CPack)
 
 if(UNICYCLE_CONTROL_BUILD_TESTS OR UNICYCLE_CONTROL_BUILD_EXAMPLES)
   # Our own binaries compile as ISO C++17 (-std=c++17, not the compiler's gnu++ default), so

@@ -148,6 +148,29 @@ add_test(NAME consumer_find_package
 set_tests_properties(consumer_find_package PROPERTIES
   FIXTURES_REQUIRED staged_install
   PASS_REGULAR_EXPRESSION "unicycle_control 0\\.1\\.0: parked with 1 switch")
+# The Debian package (`cpack -G DEB`), unpacked, and the consumer built against it; lintian.
+find_program(UNICYCLE_CONTROL_DPKG_DEB dpkg-deb)
+if(UNICYCLE_CONTROL_DPKG_DEB AND Python3_FOUND)
+  add_test(NAME debian_package
+    COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_deb.py ${PROJECT_BINARY_DIR}
+      ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/deb ${PROJECT_VERSION} ${CMAKE_CXX_COMPILER}
+      ${CMAKE_GENERATOR})
+  set_tests_properties(debian_package PROPERTIES PASS_REGULAR_EXPRESSION "all package checks passed")
+endif()
+
+# The same consumer built with nothing but the compiler and `pkg-config --cflags`.
+find_program(UNICYCLE_CONTROL_PKG_CONFIG pkg-config)
+if(UNICYCLE_CONTROL_PKG_CONFIG)
+  add_test(NAME consumer_pkg_config
+    COMMAND sh -c "PKG_CONFIG_PATH='${staging}/share/pkgconfig' && export PKG_CONFIG_PATH && \
+${CMAKE_CXX_COMPILER} -std=c++17 $(${UNICYCLE_CONTROL_PKG_CONFIG} --cflags unicycle_control) \
+${CMAKE_CURRENT_SOURCE_DIR}/consumer/main.cpp -o '${CMAKE_CURRENT_BINARY_DIR}/pkg_config_consumer' && \
+'${CMAKE_CURRENT_BINARY_DIR}/pkg_config_consumer' && \
+${UNICYCLE_CONTROL_PKG_CONFIG} --modversion unicycle_control")
+  set_tests_properties(consumer_pkg_config PROPERTIES
+    FIXTURES_REQUIRED staged_install
+    PASS_REGULAR_EXPRESSION "unicycle_control 0\\.1\\.0: parked with 1 switch\n${PROJECT_VERSION}")
+endif()
 
 # The parallel-parking example, run as a user would, and its figures.
 if(UNICYCLE_CONTROL_BUILD_EXAMPLES)
