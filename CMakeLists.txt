@@ -11,6 +11,13 @@ project(unicycle_control VERSION ${version_MAJOR}.${version_MINOR}.${version_PAT
   DESCRIPTION "DeVon & Bretl (IROS 2007) unicycle controllers, header-only, on Eigen"
   LANGUAGES CXX)
 
+# package.xml (colcon / ROS workspaces) states the version too: it must be this one.
+file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/package.xml package_version REGEX "<version>")
+string(REGEX REPLACE ".*<version>([^<]*)</version>.*" "\\1" package_version "${package_version}")
+if(NOT package_version STREQUAL PROJECT_VERSION)
+  message(FATAL_ERROR "package.xml has version ${package_version}, version.hpp ${PROJECT_VERSION}")
+endif()
+
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
