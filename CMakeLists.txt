@@ -93,6 +93,23 @@ set(CPACK_DEB_COMPONENT_INSTALL ON)
 set(CPACK_COMPONENTS_GROUPING ALL_COMPONENTS_IN_ONE)
 include(CPack)
 
+# The API reference: `docs` target where Doxygen is installed (any warning fails it).
+if(PROJECT_IS_TOP_LEVEL)
+  find_package(Doxygen QUIET)
+  if(DOXYGEN_FOUND)
+    set(UNICYCLE_CONTROL_HAVE_DOT NO)
+    if(DOXYGEN_DOT_FOUND)
+      set(UNICYCLE_CONTROL_HAVE_DOT YES)
+    endif()
+    configure_file(docs/Doxyfile.in ${PROJECT_BINARY_DIR}/Doxyfile @ONLY)
+    add_custom_target(docs
+      COMMAND ${DOXYGEN_EXECUTABLE} ${PROJECT_BINARY_DIR}/Doxyfile
+      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+      COMMENT "API reference in ${PROJECT_BINARY_DIR}/docs/html/index.html"
+      VERBATIM)
+  endif()
+endif()
+
 if(UNICYCLE_CONTROL_BUILD_TESTS OR UNICYCLE_CONTROL_BUILD_EXAMPLES)
   # Our own binaries compile as ISO C++17 (-std=c++17, not the compiler's gnu++ default), so
   # clang-tidy and every compiler see the same language.

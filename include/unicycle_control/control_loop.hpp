@@ -116,9 +116,13 @@ struct ControlLoopParams {
 template <typename Controller>
 class ControlLoop {
  public:
+  /// @brief The state type.
   using State = typename Controller::State;
+  /// @brief The input (command) type.
   using Input = typename Controller::Input;
+  /// @brief The scalar type (float, double or a custom one).
   using Scalar = typename State::Scalar;
+  /// @brief The input bounds a ControlLoop may apply.
   using Limits = typename Controller::Limits;
 
   /// @brief The result of one update().
@@ -232,8 +236,11 @@ class ControlLoop {
   long switch_count() const noexcept { return log_.count(); }
   /// @brief Times of the most recent switches.
   const SwitchLog<Scalar>& switch_log() const noexcept { return log_; }
+  /// @brief The goal pose.
   const Pose<Scalar>& goal() const noexcept { return goal_.goal(); }
+  /// @brief The controller.
   const Controller& controller() const noexcept { return controller_; }
+  /// @brief The parameters, as validated by the constructor.
   const ControlLoopParams<Scalar>& params() const noexcept { return params_; }
 
  private:

@@ -31,8 +31,8 @@ UNICYCLE_CONTROL_SCALAR_ALIASES(WheelTorques);
 
 /// @brief Indices into WheelSpeeds and WheelTorques.
 namespace wheel_index {
-inline constexpr int kLeft = 0;
-inline constexpr int kRight = 1;
+inline constexpr int kLeft = 0;   ///< the left wheel's entry
+inline constexpr int kRight = 1;  ///< the right wheel's entry
 }  // namespace wheel_index
 
 /// @brief Geometry and per-wheel limits of a differential-drive base. The paper has no wheels;
@@ -58,6 +58,7 @@ struct DifferentialDriveParams {
 template <typename Scalar>
 class DifferentialDrive {
  public:
+  /// @brief The parameters.
   using Params = DifferentialDriveParams<Scalar>;
 
   /// @throws InvalidParameter if @p params is invalid.
@@ -119,6 +120,7 @@ class DifferentialDrive {
     return wrench(limit_torques(wheel_torques(command)));
   }
 
+  /// @brief The parameters, as validated by the constructor.
   const Params& params() const noexcept { return params_; }
 
  private:

@@ -38,13 +38,21 @@ template <typename ScalarType>
 struct DynamicControllerSpec
     : PaperSpecDefaults<ScalarType, DynamicState<ScalarType>, Wrench<ScalarType>,
                         DynamicControllerParams<ScalarType>> {
+  /// @brief The scalar type (float, double or a custom one).
   using Scalar = ScalarType;
+  /// @brief The state type.
   using State = DynamicState<Scalar>;
+  /// @brief The input (command) type.
   using Input = Wrench<Scalar>;
+  /// @brief The parameters.
   using Params = DynamicControllerParams<Scalar>;
+  /// @brief The input bounds a ControlLoop may apply.
   using Limits = WrenchLimits<Scalar>;
+  /// @brief The integrator coordinates the laws act on.
   using Coordinates = DoubleIntegratorState<Scalar>;
+  /// @brief The converging law: (6), (8), or (6) with a noise floor.
   using InvariantLaw = DynamicInvariantLaw<Scalar>;
+  /// @brief The law on D_η̄: (7), (9), or the escape law.
   using SingularityLaw = DynamicSingularityLaw<Scalar>;
 
   /// @brief Where the gains, η̄ and hysteresis are: the parameters themselves.
@@ -52,10 +60,14 @@ struct DynamicControllerSpec
   /// @brief As switched(const Params&), to set them.
   static Params& switched(Params& params) noexcept { return params; }
 
+  /// @brief The coordinates the laws act on, from the power form @p z (and the state).
+
   UNICYCLE_CONTROL_INLINE static Coordinates coordinates(const PowerForm<Scalar>& z,
                                                          const State& state) noexcept {
     return detail::double_integrator_from_power_form(z, state);
   }
+
+  /// @brief The robot input for the laws\' input @p u at @p z.
 
   UNICYCLE_CONTROL_INLINE static Input input(const PowerForm<Scalar>& z, const State& state,
                                              const IntegratorInput<Scalar>& u,

@@ -53,8 +53,11 @@ struct DynamicSingularityGains {
 template <typename Scalar>
 class DynamicInvariantLaw {
  public:
+  /// @brief The state type.
   using State = DoubleIntegratorState<Scalar>;
+  /// @brief The input (command) type.
   using Input = IntegratorInput<Scalar>;
+  /// @brief The law's gains.
   using Gains = DynamicInvariantGains<Scalar>;
 
   /// @throws InvalidParameter if @p gains is invalid.
@@ -74,6 +77,7 @@ class DynamicInvariantLaw {
                  -gains.k1 * rho[1] - gains.k2 * rho[4] - gains.k3 * s.t1);
   }
 
+  /// @brief The gains, as validated by the constructor.
   const Gains& gains() const noexcept { return gains_; }
 
  private:
@@ -87,8 +91,11 @@ class DynamicInvariantLaw {
 template <typename Scalar>
 class DynamicSingularityLaw {
  public:
+  /// @brief The state type.
   using State = DoubleIntegratorState<Scalar>;
+  /// @brief The input (command) type.
   using Input = IntegratorInput<Scalar>;
+  /// @brief The law's gains.
   using Gains = DynamicSingularityGains<Scalar>;
 
   /// @throws InvalidParameter if @p gains is invalid.
@@ -107,6 +114,7 @@ class DynamicSingularityLaw {
                  gains.ks2 * rho[4] + gains.ks1 * rho[1] + gains.kd);
   }
 
+  /// @brief The gains, as validated by the constructor.
   const Gains& gains() const noexcept { return gains_; }
 
  private:

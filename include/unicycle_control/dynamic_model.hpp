@@ -17,7 +17,9 @@ namespace unicycle_control {
 template <typename Scalar>
 class DynamicModel {
  public:
+  /// @brief The state type.
   using State = DynamicState<Scalar>;
+  /// @brief The input (command) type.
   using Input = Wrench<Scalar>;
 
   /// @throws InvalidParameter if @p params is invalid.
@@ -34,6 +36,8 @@ class DynamicModel {
   }
 
   /// @brief As derivative(state, input), with sin θ and cos θ supplied by the caller.
+  /// @param state (x, y, θ, v, ω)
+  /// @param input (F [N], N [N m])
   /// @param heading θ = state's θ with its sine and cosine
   UNICYCLE_CONTROL_INLINE State derivative(const State& state, const Input& input,
                                            const HeadingTrig<Scalar>& heading) const {
@@ -45,6 +49,7 @@ class DynamicModel {
     return dot;
   }
 
+  /// @brief The parameters, as validated by the constructor.
   const DynamicModelParams<Scalar>& params() const noexcept { return params_; }
 
  private:

@@ -48,6 +48,7 @@ class GoalFrame {
     return out;
   }
 
+  /// @brief The goal pose.
   const Pose<Scalar>& goal() const noexcept { return goal_; }
 
  private:

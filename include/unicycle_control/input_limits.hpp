@@ -21,9 +21,9 @@ enum class LimitMode {
 /// @brief Symmetric bounds |F| ≤ max_force, |N| ≤ max_torque.
 template <typename Scalar>
 struct WrenchLimits {
-  Scalar max_force = Scalar(50);   ///< [N], > 0 (default: the range of the paper's Fig. 3)
-  Scalar max_torque = Scalar(50);  ///< [N m], > 0 (default: the range of the paper's Fig. 3)
-  LimitMode mode = LimitMode::kClamp;
+  Scalar max_force = Scalar(50);       ///< [N], > 0 (default: the range of the paper's Fig. 3)
+  Scalar max_torque = Scalar(50);      ///< [N m], > 0 (default: the range of the paper's Fig. 3)
+  LimitMode mode = LimitMode::kClamp;  ///< clamp each input, or keep the direction
 
   /// @throws InvalidParameter if a bound is non-finite or not positive.
   void validate() const {
@@ -35,9 +35,9 @@ struct WrenchLimits {
 /// @brief Symmetric bounds |v| ≤ max_speed, |ω| ≤ max_turn_rate.
 template <typename Scalar>
 struct VelocityLimits {
-  Scalar max_speed = Scalar(1);      ///< [m/s], > 0
-  Scalar max_turn_rate = Scalar(1);  ///< [rad/s], > 0
-  LimitMode mode = LimitMode::kClamp;
+  Scalar max_speed = Scalar(1);        ///< [m/s], > 0
+  Scalar max_turn_rate = Scalar(1);    ///< [rad/s], > 0
+  LimitMode mode = LimitMode::kClamp;  ///< clamp each input, or keep the direction
 
   /// @throws InvalidParameter if a bound is non-finite or not positive.
   void validate() const {

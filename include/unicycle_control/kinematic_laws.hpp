@@ -50,8 +50,11 @@ struct KinematicSingularityGains {
 template <typename Scalar>
 class KinematicInvariantLaw {
  public:
+  /// @brief The state type.
   using State = IntegratorState<Scalar>;
+  /// @brief The input (command) type.
   using Input = IntegratorInput<Scalar>;
+  /// @brief The law's gains.
   using Gains = KinematicInvariantGains<Scalar>;
 
   /// @throws InvalidParameter if @p gains is invalid.
@@ -70,6 +73,7 @@ class KinematicInvariantLaw {
     return Input(-gains.k1 * x[0] + gains.k2 * s.t2, -gains.k1 * x[1] - gains.k2 * s.t1);
   }
 
+  /// @brief The gains, as validated by the constructor.
   const Gains& gains() const noexcept { return gains_; }
 
  private:
@@ -81,8 +85,11 @@ class KinematicInvariantLaw {
 template <typename Scalar>
 class KinematicSingularityLaw {
  public:
+  /// @brief The state type.
   using State = IntegratorState<Scalar>;
+  /// @brief The input (command) type.
   using Input = IntegratorInput<Scalar>;
+  /// @brief The law's gains.
   using Gains = KinematicSingularityGains<Scalar>;
 
   /// @throws InvalidParameter if @p gains is invalid.
@@ -100,6 +107,7 @@ class KinematicSingularityLaw {
     return Input(gains.ks * x[0] + gains.kp, gains.ks * x[1] + gains.kp);
   }
 
+  /// @brief The gains, as validated by the constructor.
   const Gains& gains() const noexcept { return gains_; }
 
  private:

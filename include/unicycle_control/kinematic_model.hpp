@@ -13,7 +13,9 @@ namespace unicycle_control {
 template <typename Scalar>
 class KinematicModel {
  public:
+  /// @brief The state type.
   using State = Pose<Scalar>;
+  /// @brief The input (command) type.
   using Input = Velocity<Scalar>;
 
   /// @brief The pose derivative for forward speed v and turning rate ω.
@@ -24,6 +26,7 @@ class KinematicModel {
   }
 
   /// @brief As derivative(pose, input), with sin θ and cos θ supplied by the caller.
+  /// @param input (v [m/s], ω [rad/s])
   /// @param heading θ = pose's θ with its sine and cosine (the derivative needs nothing else of
   /// the pose)
   UNICYCLE_CONTROL_INLINE State derivative(const State& /*pose*/, const Input& input,

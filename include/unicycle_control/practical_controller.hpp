@@ -91,19 +91,29 @@ Scalar practical_start_heading(const Pose<Scalar>& pose, const Scalar& eta_bar) 
 /// escape law, (v, ω) from the inverse input transform of (4), scaled into the bounds.
 template <typename ScalarType>
 struct PracticalKinematicControllerSpec {
+  /// @brief The scalar type (float, double or a custom one).
   using Scalar = ScalarType;
+  /// @brief The state type.
   using State = Pose<Scalar>;
+  /// @brief The input (command) type.
   using Input = Velocity<Scalar>;
+  /// @brief The parameters.
   using Params = PracticalKinematicParams<Scalar>;
+  /// @brief The input bounds a ControlLoop may apply.
   using Limits = VelocityLimits<Scalar>;
+  /// @brief The integrator coordinates the laws act on.
   using Coordinates = IntegratorState<Scalar>;
+  /// @brief The converging law: (6), (8), or (6) with a noise floor.
   using InvariantLaw = FlooredInvariantLaw<Scalar>;
+  /// @brief The law on D_η̄: (7), (9), or the escape law.
   using SingularityLaw = EscapeLaw<Scalar>;
 
   /// @brief Where the gains, η̄ and hysteresis are: the parameters themselves.
   static const Params& switched(const Params& params) noexcept { return params; }
   /// @brief As switched(const Params&), to set them.
   static Params& switched(Params& params) noexcept { return params; }
+
+  /// @brief The coordinates the laws act on, from the power form @p z (and the state).
 
   UNICYCLE_CONTROL_INLINE static Coordinates coordinates(const PowerForm<Scalar>& z,
                                                          const State& /*pose*/) noexcept {
@@ -115,6 +125,8 @@ struct PracticalKinematicControllerSpec {
                                                 const Params& params) noexcept {
     return select_law_floored(x, threshold, params.invariant.noise_floor);
   }
+
+  /// @brief The robot input for the laws\' input @p u at @p z.
 
   UNICYCLE_CONTROL_INLINE static Input input(const PowerForm<Scalar>& z, const State& /*pose*/,
                                              const IntegratorInput<Scalar>& u,
@@ -177,13 +189,21 @@ struct PracticalDynamicParams {
 /// on the pose, tracked by F = m b_v (v_ref − v), N = I b_ω (ω_ref − ω), clamped.
 template <typename ScalarType>
 struct PracticalDynamicControllerSpec {
+  /// @brief The scalar type (float, double or a custom one).
   using Scalar = ScalarType;
+  /// @brief The state type.
   using State = DynamicState<Scalar>;
+  /// @brief The input (command) type.
   using Input = Wrench<Scalar>;
+  /// @brief The parameters.
   using Params = PracticalDynamicParams<Scalar>;
+  /// @brief The input bounds a ControlLoop may apply.
   using Limits = WrenchLimits<Scalar>;
+  /// @brief The integrator coordinates the laws act on.
   using Coordinates = IntegratorState<Scalar>;
+  /// @brief The converging law: (6), (8), or (6) with a noise floor.
   using InvariantLaw = FlooredInvariantLaw<Scalar>;
+  /// @brief The law on D_η̄: (7), (9), or the escape law.
   using SingularityLaw = EscapeLaw<Scalar>;
 
   /// @brief Where the gains, η̄ and hysteresis are: the reference's parameters.
@@ -195,6 +215,8 @@ struct PracticalDynamicControllerSpec {
     return params.kinematic;
   }
 
+  /// @brief The coordinates the laws act on, from the power form @p z (and the state).
+
   UNICYCLE_CONTROL_INLINE static Coordinates coordinates(const PowerForm<Scalar>& z,
                                                          const State& /*state*/) noexcept {
     return detail::integrator_from_power_form(z);
@@ -205,6 +227,8 @@ struct PracticalDynamicControllerSpec {
                                                 const Params& params) noexcept {
     return select_law_floored(x, threshold, params.kinematic.invariant.noise_floor);
   }
+
+  /// @brief The robot input for the laws\' input @p u at @p z.
 
   UNICYCLE_CONTROL_INLINE static Input input(const PowerForm<Scalar>& z, const State& state,
                                              const IntegratorInput<Scalar>& u,

@@ -42,8 +42,11 @@ struct FlooredInvariantGains {
 template <typename Scalar>
 class FlooredInvariantLaw {
  public:
+  /// @brief The state type.
   using State = IntegratorState<Scalar>;
+  /// @brief The input (command) type.
   using Input = IntegratorInput<Scalar>;
+  /// @brief The law's gains.
   using Gains = FlooredInvariantGains<Scalar>;
 
   /// @throws InvalidParameter if @p gains is invalid.
@@ -67,6 +70,7 @@ class FlooredInvariantLaw {
     return Input(-gains.k1 * x[0] + gains.k2 * t2, -gains.k1 * x[1] - gains.k2 * t1);
   }
 
+  /// @brief The gains, as validated by the constructor.
   const Gains& gains() const noexcept { return gains_; }
 
  private:
@@ -118,8 +122,11 @@ struct EscapeGains {
 template <typename Scalar>
 class EscapeLaw {
  public:
+  /// @brief The state type.
   using State = IntegratorState<Scalar>;
+  /// @brief The input (command) type.
   using Input = IntegratorInput<Scalar>;
+  /// @brief The law's gains.
   using Gains = EscapeGains<Scalar>;
 
   /// @throws InvalidParameter if @p gains is invalid.
@@ -172,6 +179,7 @@ class EscapeLaw {
     return Input((alpha * x[0] - beta * x[1]) / r, (alpha * x[1] + beta * x[0]) / r);
   }
 
+  /// @brief The gains, as validated by the constructor.
   const Gains& gains() const noexcept { return gains_; }
 
  private:

@@ -67,6 +67,10 @@ struct IdealActuator {
 /// t the loop sees measure(t, state), the model gets actuate(t, state, command) held over the
 /// period (round(control_period / physics_dt) equal RK4 steps), and observe(record) sees the
 /// update's Record. Memory is constant whatever the duration.
+/// @param model provides `derivative(state, input)`
+/// @param loop a ControlLoop (or anything with its update())
+/// @param initial the state at t = 0
+/// @param options control period, physics step, duration
 /// @param measure callable `measure(t, state)` returning the measured state
 /// @param actuate callable `actuate(t, state, command)` returning the input the model gets
 /// @param observe callable `observe(const Record<State, Input>&)`, once per update
@@ -77,8 +81,11 @@ typename Model::State run_sampled(
     const Model& model, Loop& loop, const typename Model::State& initial,
     const SampledSimulationOptions<typename Model::State::Scalar>& options, Measure&& measure,
     Actuate&& actuate, Observe&& observe) {
+  /// @brief The state type.
   using State = typename Model::State;
+  /// @brief The input (command) type.
   using Input = typename Model::Input;
+  /// @brief The scalar type (float, double or a custom one).
   using Scalar = typename State::Scalar;
   static_assert(std::is_same_v<State, typename Loop::State>,
                 "run_sampled: the loop must act on the model's state type");

@@ -37,6 +37,7 @@ struct SimulationOptions {
 /// @brief A recorded closed-loop run.
 template <typename State, typename Input>
 struct Trajectory {
+  /// @brief The scalar type (float, double or a custom one).
   using Scalar = typename State::Scalar;
   std::vector<Record<State, Input>> samples;  ///< in time order, samples.front().t = 0
 
@@ -75,10 +76,14 @@ struct StepResult {
 /// other three stages by HeadingTrig::near(). Allocates nothing.
 /// @param model provides `derivative(state, input)`
 /// @param controller provides `compute(state)` and `command(state, law)`
+/// @param state the state at @p t
+/// @param t the time [s]
+/// @param dt the step [s]
 template <typename Model, typename Controller>
 UNICYCLE_CONTROL_INLINE StepResult<typename Model::State, typename Model::Input> closed_loop_step(
     const Model& model, const Controller& controller, const typename Model::State& state,
     const typename Model::State::Scalar& t, const typename Model::State::Scalar& dt) {
+  /// @brief The state type.
   using State = typename Model::State;
   static_assert(std::is_same_v<State, typename Controller::State>,
                 "closed_loop_step: the controller must act on the model's state type");
@@ -108,8 +113,11 @@ typename Model::State run_continuous_steps(
     const Model& model, const Controller& controller, const typename Model::State& initial,
     const SimulationOptions<typename Model::State::Scalar>& options, long steps,
     Observe&& observe) {
+  /// @brief The state type.
   using State = typename Model::State;
+  /// @brief The input (command) type.
   using Input = typename Model::Input;
+  /// @brief The scalar type (float, double or a custom one).
   using Scalar = typename State::Scalar;
   State state = initial;
   for (long k = 0; k < steps; ++k) {
@@ -130,6 +138,10 @@ typename Model::State run_continuous_steps(
 /// @brief Runs @p controller on @p model from @p initial for options.duration seconds and hands
 /// each sample to @p observe instead of keeping it (as odeint's integrate_const takes an
 /// observer): memory is constant whatever the duration.
+/// @param model provides `derivative(state, input)`
+/// @param controller provides `compute(state)` and `command(state, law)`
+/// @param initial the state at t = 0
+/// @param options step and duration
 /// @param observe callable `observe(const Record<State, Input>&)`, at t = 0, dt, ..., n dt with
 /// n = round(duration / dt)
 /// @return the state at n dt
@@ -153,7 +165,9 @@ template <typename Model, typename Controller>
 Trajectory<typename Model::State, typename Model::Input> simulate(
     const Model& model, const Controller& controller, const typename Model::State& initial,
     const SimulationOptions<typename Model::State::Scalar>& options) {
+  /// @brief The state type.
   using State = typename Model::State;
+  /// @brief The input (command) type.
   using Input = typename Model::Input;
   options.validate();
   const long steps = detail::checked_step_count("SimulationOptions::dt", options.dt,

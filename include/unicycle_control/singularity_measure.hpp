@@ -24,6 +24,7 @@ inline constexpr double kDefaultEtaBar = 3.0;
 /// @param x (x1, x2, x3) or ρ = (x1, x2, x3, ẋ1, ẋ2)
 template <typename Derived>
 typename Derived::Scalar singularity_measure(const Eigen::MatrixBase<Derived>& x) {
+  /// @brief The scalar type (float, double or a custom one).
   using Scalar = typename Derived::Scalar;
   using std::abs;
   using std::sqrt;
@@ -50,6 +51,7 @@ typename Derived::Scalar singularity_measure(const Eigen::MatrixBase<Derived>& x
 template <typename Derived>
 UNICYCLE_CONTROL_INLINE Law select_law(const Eigen::MatrixBase<Derived>& x,
                                        const typename Derived::Scalar& eta_bar) {
+  /// @brief The scalar type (float, double or a custom one).
   using Scalar = typename Derived::Scalar;
   using std::abs;
   using std::sqrt;
@@ -63,6 +65,7 @@ UNICYCLE_CONTROL_INLINE Law select_law(const Eigen::MatrixBase<Derived>& x,
 /// noise near |η| = η̄ from toggling the laws.
 /// @param eta_bar η̄ > 0
 /// @param hysteresis h ≥ 0
+/// @param previous the law active before
 template <typename Scalar>
 UNICYCLE_CONTROL_INLINE Scalar switch_threshold(const Scalar& eta_bar, const Scalar& hysteresis,
                                                 Law previous) noexcept {

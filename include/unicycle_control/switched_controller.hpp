@@ -68,11 +68,17 @@ template <typename ControllerSpec>
 class SwitchedController {
  public:
   using Spec = ControllerSpec;  ///< what this controller is for (see above)
+  /// @brief The scalar type (float, double or a custom one).
   using Scalar = typename Spec::Scalar;
+  /// @brief The state type.
   using State = typename Spec::State;
+  /// @brief The input (command) type.
   using Input = typename Spec::Input;
+  /// @brief The parameters.
   using Params = typename Spec::Params;
+  /// @brief The input bounds a ControlLoop may apply.
   using Limits = typename Spec::Limits;
+  /// @brief The integrator coordinates the laws act on.
   using Coordinates = typename Spec::Coordinates;
 
   /// @throws InvalidParameter naming the first invalid field of @p params.
@@ -85,6 +91,7 @@ class SwitchedController {
 
   /// @brief As compute(state), with sin θ and cos θ supplied by the caller (an integrator that
   /// shares them with the model).
+  /// @param state the robot's state in the goal's frame
   /// @param heading θ = state's θ with its sine and cosine
   UNICYCLE_CONTROL_INLINE ControlOutput<Input> compute(
       const State& state, const HeadingTrig<Scalar>& heading) const noexcept {
@@ -93,6 +100,7 @@ class SwitchedController {
 
   /// @brief As compute(state), with the hysteresis of the parameters: leaving the invariant law
   /// takes |η| ≥ η̄ + eta_hysteresis.
+  /// @param state the robot's state in the goal's frame
   /// @param previous the law active before this call
   UNICYCLE_CONTROL_INLINE ControlOutput<Input> compute(const State& state,
                                                        Law previous) const noexcept {
@@ -107,6 +115,8 @@ class SwitchedController {
   }
 
   /// @brief As command(state, law), with sin θ and cos θ supplied by the caller.
+  /// @param state the robot's state in the goal's frame
+  /// @param law the law to evaluate
   /// @param heading θ = state's θ with its sine and cosine
   UNICYCLE_CONTROL_INLINE Input command(const State& state, Law law,
                                         const HeadingTrig<Scalar>& heading) const noexcept {
@@ -138,7 +148,9 @@ class SwitchedController {
   const Params& params() const noexcept { return params_; }
 
  private:
+  /// @brief The converging law: (6), (8), or (6) with a noise floor.
   using InvariantLaw = typename Spec::InvariantLaw;
+  /// @brief The law on D_η̄: (7), (9), or the escape law.
   using SingularityLaw = typename Spec::SingularityLaw;
 
   UNICYCLE_CONTROL_INLINE static HeadingTrig<Scalar> heading_of(const State& state) {

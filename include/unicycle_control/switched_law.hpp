@@ -16,14 +16,19 @@ namespace unicycle_control {
 template <typename InvariantLaw, typename SingularityLaw>
 class SwitchedLaw {
  public:
+  /// @brief The state type.
   using State = typename InvariantLaw::State;
+  /// @brief The input (command) type.
   using Input = typename InvariantLaw::Input;
+  /// @brief The scalar type (float, double or a custom one).
   using Scalar = typename State::Scalar;
   static_assert(std::is_same_v<State, typename SingularityLaw::State>,
                 "SwitchedLaw: both laws must act on the same state type");
   static_assert(std::is_same_v<Input, typename SingularityLaw::Input>,
                 "SwitchedLaw: both laws must return the same input type");
 
+  /// @param invariant the law on |η| < η̄
+  /// @param singularity the law on D_η̄
   /// @param eta_bar the threshold η̄ [-], > 0
   /// @throws InvalidParameter if @p eta_bar is non-finite or not positive.
   SwitchedLaw(const InvariantLaw& invariant, const SingularityLaw& singularity,
@@ -51,8 +56,11 @@ class SwitchedLaw {
   /// @brief The switched control: evaluate(select(x), x).
   Input operator()(const State& x) const noexcept { return evaluate(select(x), x); }
 
+  /// @brief The law on |η| < η̄.
   const InvariantLaw& invariant() const noexcept { return invariant_; }
+  /// @brief The law on D_η̄.
   const SingularityLaw& singularity() const noexcept { return singularity_; }
+  /// @brief The threshold η̄.
   Scalar eta_bar() const noexcept { return eta_bar_; }
 
  private:

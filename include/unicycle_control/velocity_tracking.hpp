@@ -43,13 +43,21 @@ template <typename ScalarType>
 struct TrackedKinematicControllerSpec
     : PaperSpecDefaults<ScalarType, DynamicState<ScalarType>, Wrench<ScalarType>,
                         VelocityTrackingParams<ScalarType>> {
+  /// @brief The scalar type (float, double or a custom one).
   using Scalar = ScalarType;
+  /// @brief The state type.
   using State = DynamicState<Scalar>;
+  /// @brief The input (command) type.
   using Input = Wrench<Scalar>;
+  /// @brief The parameters.
   using Params = VelocityTrackingParams<Scalar>;
+  /// @brief The input bounds a ControlLoop may apply.
   using Limits = WrenchLimits<Scalar>;
+  /// @brief The integrator coordinates the laws act on.
   using Coordinates = IntegratorState<Scalar>;
+  /// @brief The converging law: (6), (8), or (6) with a noise floor.
   using InvariantLaw = KinematicInvariantLaw<Scalar>;
+  /// @brief The law on D_η̄: (7), (9), or the escape law.
   using SingularityLaw = KinematicSingularityLaw<Scalar>;
 
   /// @brief Where the gains, η̄ and hysteresis are: the tracked controller's parameters.
@@ -61,10 +69,14 @@ struct TrackedKinematicControllerSpec
     return params.controller;
   }
 
+  /// @brief The coordinates the laws act on, from the power form @p z (and the state).
+
   UNICYCLE_CONTROL_INLINE static Coordinates coordinates(const PowerForm<Scalar>& z,
                                                          const State& /*state*/) noexcept {
     return detail::integrator_from_power_form(z);
   }
+
+  /// @brief The robot input for the laws\' input @p u at @p z.
 
   UNICYCLE_CONTROL_INLINE static Input input(const PowerForm<Scalar>& z, const State& state,
                                              const IntegratorInput<Scalar>& u,
