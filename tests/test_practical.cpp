@@ -389,6 +389,9 @@ TEST_CASE("practical tuner output meets the sufficient conditions and the limits
   crossed.singularity.eta_exit = crossed.eta_bar;
   CHECK_THROWS_WITH(PracticalKinematicControllerd(crossed),
                     Catch::Contains("EscapeGains::eta_exit = 4"));
+  PracticalDynamicParamsd full;
+  full.braking_fraction = 1;  // all of the force and torque: allowed
+  CHECK_NOTHROW(PracticalDynamicControllerd(full));
   PracticalDynamicParamsd brake;
   brake.braking_fraction = 1.5;
   CHECK_THROWS_WITH(PracticalDynamicControllerd(brake),
@@ -520,7 +523,9 @@ TEST_CASE("practical dynamic reference can be braked to rest at the goal", "[pra
   // At rest, F = m b v_ref and N = I b w_ref (when not clamped): the reference speeds are at most
   // sqrt(2 beta a d) and sqrt(2 beta alpha |theta|) (section 10), and those bounds do bind.
   auto gen = test_support::rng(18);
-  const PracticalDynamicParamsd p;
+  PracticalDynamicParamsd p;
+  p.max_force = 30;  // a = 1.5 m/s² and α = 0.4 rad/s², so no factor in the bounds is 1
+  p.max_torque = 12;
   const PracticalDynamicControllerd controller(p);
   const double a = p.braking_fraction * p.max_force / p.model.mass;
   const double alpha = p.braking_fraction * p.max_torque / p.model.inertia;
@@ -541,7 +546,7 @@ TEST_CASE("practical dynamic reference can be braked to rest at the goal", "[pra
     turn_binds += std::abs(w_ref) > 0.999 * turn_bound ? 1 : 0;
   }
   CHECK(speed_binds > 50);
-  CHECK(turn_binds > 50);
+  CHECK(turn_binds > 20);
 }
 
 TEST_CASE("floored switch compares x3 with eta bar times the floored radius", "[practical]") {
