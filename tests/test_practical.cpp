@@ -376,6 +376,10 @@ TEST_CASE("practical tuner output meets the sufficient conditions and the limits
   CHECK(d.max_torque == dd.max_torque);
   CHECK(d.kinematic.invariant.k1 == dd.kinematic.invariant.k1);
 
+  // A period so long that the gains 0.5 / (3 T) underflow to 0 is refused, not tuned to 0.
+  KinematicRobotd glacial;
+  glacial.control_period = 1e308;
+  CHECK_THROWS_AS(tune_practical(glacial), InvalidParameter);
   KinematicRobotd bad;
   bad.control_period = 0;
   CHECK_THROWS_WITH(tune_practical(bad), Catch::Contains("KinematicRobot::control_period"));

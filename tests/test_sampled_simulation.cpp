@@ -206,3 +206,23 @@ TEST_CASE("simulate sampled allocates its record once and checks options before 
                                      SampledSimulationOptionsd{-0.02, -1e-3, 3.0}),
                     Catch::Matchers::Contains("SampledSimulationOptions::control_period"));
 }
+
+TEST_CASE("run sampled counts updates and substeps only up to 9e15", "[sampled]") {
+  // Beyond 9e15 a double no longer counts every step: refused up front, naming the step.
+  const KinematicModeld model;
+  ControlLoop<KinematicControllerd> loop;
+  SampledSimulationOptionsd options;
+  options.control_period = 1;
+  options.physics_dt = 1e-16;  // 1e16 substeps per period
+  options.duration = 1;
+  const auto none = [](const auto&) {};
+  CHECK_THROWS_WITH(run_sampled(model, loop, Posed(1, 1, 0), options, detail::PerfectMeasurement{},
+                                detail::IdealActuator{}, none),
+                    Catch::Contains("SampledSimulationOptions::physics_dt"));
+  options.control_period = 1e-3;
+  options.physics_dt = 1e-3;
+  options.duration = 1e13;  // 1e16 updates
+  CHECK_THROWS_WITH(run_sampled(model, loop, Posed(1, 1, 0), options, detail::PerfectMeasurement{},
+                                detail::IdealActuator{}, none),
+                    Catch::Contains("SampledSimulationOptions::control_period"));
+}

@@ -447,6 +447,24 @@ TEST_CASE("Table 1 values are reachable by name and are the defaults", "[validat
 
 TEST_CASE("documented defaults of every parameter struct", "[validation]") {
   // The values the headers' and README's documentation promise (Table 1 is checked above).
+  const PracticalKinematicParamsd practical;  // tune_practical() of the default robot
+  CHECK(practical.invariant.k1 == 2.0);
+  CHECK(practical.invariant.k2 == 6.0);
+  CHECK(practical.invariant.noise_floor == 0.1);
+  CHECK(practical.singularity.rate == 6.0);
+  CHECK(practical.singularity.eta_exit == 2.0);
+  CHECK(practical.singularity.max_heading_change == 3.141592653589793 / 2);
+  CHECK(practical.eta_bar == 4.0);
+  CHECK(practical.eta_hysteresis == 2.0);
+  CHECK(practical.max_speed == 1.0);
+  CHECK(practical.max_turn_rate == 2.0);
+  const PracticalDynamicParamsd practical_dynamic;
+  CHECK(practical_dynamic.speed_bandwidth == 10.0);
+  CHECK(practical_dynamic.turn_bandwidth == 10.0);
+  CHECK(practical_dynamic.max_force == 20.0);
+  CHECK(practical_dynamic.max_torque == 20.0);
+  CHECK(practical_dynamic.braking_fraction == 0.5);
+  CHECK(practical_dynamic.model.mass == table1::kMass);
   const SafetyGuardd guard;  // 3 x the start distance, 2 turns
   CHECK(guard.max_distance_ratio == 3.0);
   CHECK(guard.max_heading_change == 4 * 3.141592653589793);
