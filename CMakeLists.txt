@@ -26,6 +26,8 @@ option(UNICYCLE_CONTROL_BUILD_EXAMPLES "Build the examples" ${PROJECT_IS_TOP_LEV
 option(UNICYCLE_CONTROL_BUILD_FUZZER "Build the libFuzzer harness (clang)" OFF)
 option(UNICYCLE_CONTROL_BUILD_BENCHMARKS "Build the benchmarks (Google Benchmark, Boost)" OFF)
 option(UNICYCLE_CONTROL_SANITIZE "Build tests and examples with ASan + UBSan, no recovery" OFF)
+option(UNICYCLE_CONTROL_BUILD_PYTHON "Build the Python module where pybind11 is found"
+  ${PROJECT_IS_TOP_LEVEL})
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
@@ -149,4 +151,28 @@ endif()
 if(UNICYCLE_CONTROL_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+# The Python module, for Debian's interpreter unless Python3_EXECUTABLE names another (the first
+# python3 on PATH may be one without NumPy or headers). Not in sanitizer builds: an instrumented
+# module cannot load into an uninstrumented interpreter.
+if(UNICYCLE_CONTROL_BUILD_PYTHON AND NOT UNICYCLE_CONTROL_SANITIZE)
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The interpreter of the Python module")
+  endif()
+  find_package(Python3 COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 2.6 CONFIG QUIET)
+  if(Python3_FOUND AND pybind11_FOUND)
+    # Where `cmake --install` puts the module: dist-packages on Debian, site-packages elsewhere.
+    set(python_packages site-packages)
+    if(EXISTS /usr/lib/python3/dist-packages)
+      set(python_packages dist-packages)
+    endif()
+    set(UNICYCLE_CONTROL_PYTHON_INSTALL_DIR
+      ${CMAKE_INSTALL_LIBDIR}/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/${python_packages}
+      CACHE PATH "Install directory of the Python module, relative to the prefix")
+    add_subdirectory(python)
+  else()
+    message(STATUS "unicycle_control: no Python module (needs pybind11-dev and python3-dev)")
+  endif()
 endif()

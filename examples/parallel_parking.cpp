@@ -214,7 +214,7 @@ void write_csv(const std::string& path, const std::vector<std::pair<Kind, Run>>&
   streaming::AtomicFile file(path, "--csv");  // complete or absent, never half written
   std::ofstream& out = file.stream();
   out << "controller,t,x,y,theta,v,omega,F,N,mode,x1,x2,x3,eta\n";
-  out.precision(10);
+  out.precision(17);  // max_digits10: the CSV reads back as the same doubles
   for (const auto& [kind, run] : runs) {
     for (const auto& s : run.samples) {
       const uc::DoubleIntegratorStated rho = uc::to_double_integrator(s.state);

@@ -221,7 +221,8 @@ def configure_and_build(build, jobs):
            # (std::clamp's lo <= hi, ...) turn a mutant that breaks them into a kill.
            "-DCMAKE_CXX_FLAGS_MUTATIONTESTING=-O1 -D_GLIBCXX_ASSERTIONS", "-DCMAKE_EXPORT_COMPILE_COMMANDS=ON",
            "-DUNICYCLE_CONTROL_BUILD_EXAMPLES=OFF", "-DUNICYCLE_CONTROL_BUILD_TESTS=ON",
-           "-DUNICYCLE_CONTROL_BUILD_BENCHMARKS=OFF", "-DUNICYCLE_CONTROL_SANITIZE=OFF"]
+           "-DUNICYCLE_CONTROL_BUILD_BENCHMARKS=OFF", "-DUNICYCLE_CONTROL_SANITIZE=OFF",
+           "-DUNICYCLE_CONTROL_BUILD_PYTHON=OFF"]
     for cmd in (cfg, ["cmake", "--build", build, "-j", str(jobs)]):
         proc = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
         if proc.returncode != 0:

@@ -1,0 +1,147 @@
+// The Python module's shared helpers: array arguments checked by name, arrays out, and parameter
+// structs bound field by field (keyword constructor with the C++ defaults, repr, validate).
+#pragma once
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <type_traits>
+#include <utility>
+
+namespace unicycle_control::python {
+
+namespace py = pybind11;
+
+/// Any array-like of N real numbers as a fixed-size vector. A wrong shape is a ValueError, a
+/// non-numeric value a TypeError; both name the argument.
+template <int N>
+Eigen::Matrix<double, N, 1> vector_arg(const py::handle& value, const char* name) {
+  py::array array;
+  if (py::isinstance<py::array>(value)) {
+    array = py::reinterpret_borrow<py::array>(value);
+  } else {
+    try {
+      array = py::module_::import("numpy").attr("asarray")(value);
+    } catch (py::error_already_set& e) {  // ragged nesting, or an object NumPy cannot take
+      throw py::value_error(
+          std::string(name) + " must be " + std::to_string(N) + " real numbers, got " +
+          py::str(py::type::of(value)).cast<std::string>() + " (" + e.what() + ")");
+    }
+  }
+  const char kind = array.dtype().kind();
+  if (kind != 'f' && kind != 'i' && kind != 'u' && kind != 'b') {
+    throw py::type_error(std::string(name) + " must hold real numbers, got dtype " +
+                         py::str(array.dtype()).cast<std::string>());
+  }
+  if (array.ndim() != 1 || array.shape(0) != N) {
+    std::string shape = "(";
+    for (py::ssize_t i = 0; i < array.ndim(); ++i) {
+      shape += (i ? ", " : "") + std::to_string(array.shape(i));
+    }
+    shape += array.ndim() == 1 ? ",)" : ")";
+    throw py::value_error(std::string(name) + " must have shape (" + std::to_string(N) +
+                          ",), got " + shape);
+  }
+  const auto doubles = py::array_t<double, py::array::forcecast>::ensure(array);
+  const auto view = doubles.template unchecked<1>();
+  Eigen::Matrix<double, N, 1> vector;
+  for (int i = 0; i < N; ++i) vector[i] = view(i);
+  return vector;
+}
+
+/// A fixed-size vector as a new 1-D float64 array.
+template <typename Vector>
+py::array_t<double> to_array(const Vector& vector) {
+  py::array_t<double> array(static_cast<py::ssize_t>(vector.size()));
+  auto view = array.template mutable_unchecked<1>();
+  for (py::ssize_t i = 0; i < view.shape(0); ++i) view(i) = vector[static_cast<int>(i)];
+  return array;
+}
+
+/// One field of a parameter struct: its Python name, member and docstring.
+template <typename T, typename M>
+struct Field {
+  const char* name;
+  M T::*member;
+  const char* doc;
+};
+
+/// A field of T, including one T inherits.
+template <typename T, typename M, typename C>
+Field<T, M> field(const char* name, M C::*member, const char* doc) {
+  return {name, static_cast<M T::*>(member), doc};
+}
+
+template <typename T>
+struct IsOptional : std::false_type {};
+template <typename T>
+struct IsOptional<std::optional<T>> : std::true_type {};
+
+/// Binds T's fields as attributes, a keyword-only constructor whose defaults are T{}'s (the C++
+/// defaults, Table 1's where the paper gives them), a repr that shows every field, equality and
+/// copies by value, and validate().
+template <typename T, typename... Ms>
+py::class_<T>& def_fields(py::class_<T>& cls, const Field<T, Ms>&... fields) {
+  const T defaults{};
+  cls.def(py::init([fields...](const Ms&... values) {
+            T t;
+            ((t.*(fields.member) = values), ...);
+            return t;
+          }),
+          py::kw_only(), py::arg(fields.name) = defaults.*(fields.member)...);
+  const auto def_one = [&cls](const auto& f) {
+    using Member = std::remove_reference_t<decltype(std::declval<T&>().*(f.member))>;
+    if constexpr (IsOptional<Member>::value) {
+      // An optional struct reads as the stored struct itself (edits reach the parent), or None.
+      using Value = typename Member::value_type;
+      const auto member = f.member;
+      cls.def_property(
+          f.name,
+          py::cpp_function(
+              [member](T& self) -> Value* { return (self.*member) ? &*(self.*member) : nullptr; },
+              py::return_value_policy::reference_internal),
+          [member](T& self, const Member& value) { self.*member = value; }, f.doc);
+    } else {
+      cls.def_readwrite(f.name, f.member, f.doc);
+    }
+  };
+  (def_one(fields), ...);
+  const std::string type_name = py::str(cls.attr("__name__"));
+  cls.def("__repr__", [type_name, fields...](const T& self) {
+    std::string text = type_name + "(";
+    bool first = true;
+    const auto add = [&](const auto& f) {
+      text += (first ? "" : ", ") + std::string(f.name) + "=" +
+              py::repr(py::cast(self.*(f.member))).template cast<std::string>();
+      first = false;
+    };
+    (add(fields), ...);
+    return text + ")";
+  });
+  cls.def(
+      "__eq__",
+      [fields...](const T& self, const T& other) {
+        return (py::cast(self.*(fields.member)).equal(py::cast(other.*(fields.member))) && ...);
+      },
+      py::is_operator());
+  cls.attr("__hash__") = py::none();  // mutable: equal values, no stable hash
+  cls.def("__copy__", [](const T& self) { return T(self); });
+  cls.def(
+      "__deepcopy__", [](const T& self, const py::dict& /*memo*/) { return T(self); },
+      py::arg("memo"));
+  cls.def(
+      "validate", [](const T& self) { self.validate(); },
+      "Raises InvalidParameter (a ValueError) naming the first field out of range.");
+  return cls;
+}
+
+void bind_parameters(py::module_& m);
+void bind_models(py::module_& m);
+void bind_controllers(py::module_& m);
+void bind_simulation(py::module_& m);
+
+}  // namespace unicycle_control::python

@@ -1,0 +1,188 @@
+// The models, the limits, the differential drive, the transforms of Section III and the tuner.
+#include "bindings.hpp"
+
+#include <unicycle_control/unicycle_control.hpp>
+
+namespace unicycle_control::python {
+
+void bind_models(py::module_& m) {
+  py::class_<KinematicModeld> kinematic(
+      m, "KinematicModel", "The kinematic unicycle (1): state (x, y, theta), input (v, omega).");
+  kinematic.def(py::init<>())
+      .def(
+          "derivative",
+          [](const KinematicModeld& model, const py::object& pose, const py::object& velocity) {
+            return to_array(
+                model.derivative(vector_arg<3>(pose, "pose"), vector_arg<2>(velocity, "velocity")));
+          },
+          py::arg("pose"), py::arg("velocity"), "d(x, y, theta)/dt for the input (v, omega).");
+  // Sizes as class attributes (a static property cannot carry a docstring).
+  kinematic.attr("state_size") = 3;
+  kinematic.attr("input_size") = 2;
+
+  py::class_<DynamicModeld> dynamic(m, "DynamicModel",
+                                    "The dynamic unicycle (2): state (x, y, theta, v, omega), "
+                                    "input (F, N), mass m and inertia I.");
+  dynamic
+      .def(py::init<const DynamicModelParamsd&>(), py::arg("params") = DynamicModelParamsd{},
+           "Raises InvalidParameter if m or I is not positive.")
+      .def(
+          "derivative",
+          [](const DynamicModeld& model, const py::object& state, const py::object& wrench) {
+            return to_array(
+                model.derivative(vector_arg<5>(state, "state"), vector_arg<2>(wrench, "wrench")));
+          },
+          py::arg("state"), py::arg("wrench"), "d(x, y, theta, v, omega)/dt for the input (F, N).")
+      .def_property_readonly("params", &DynamicModeld::params, "m and I (a copy)");
+  dynamic.attr("state_size") = 5;
+  dynamic.attr("input_size") = 2;
+
+  m.def(
+      "limit",
+      [](const py::object& velocity, const VelocityLimitsd& limits) {
+        limits.validate();
+        return to_array(limit(Velocityd(vector_arg<2>(velocity, "input")), limits));
+      },
+      py::arg("input"), py::arg("limits"), "(v, omega) within VelocityLimits (NaN becomes 0).");
+  m.def(
+      "limit",
+      [](const py::object& wrench, const WrenchLimitsd& limits) {
+        limits.validate();
+        return to_array(limit(Wrenchd(vector_arg<2>(wrench, "input")), limits));
+      },
+      py::arg("input"), py::arg("limits"), "(F, N) within WrenchLimits (NaN becomes 0).");
+
+  using DD = DifferentialDrived;
+  py::class_<DD>(m, "DifferentialDrive",
+                 "Wheel speeds and torques of a differential drive, to and from (v, omega) and "
+                 "(F, N); entries are (left, right).")
+      .def(py::init<const DifferentialDriveParamsd&>(),
+           py::arg("params") = DifferentialDriveParamsd{},
+           "Raises InvalidParameter if a field is not positive.")
+      .def(
+          "wheel_speeds",
+          [](const DD& d, const py::object& v) {
+            return to_array(d.wheel_speeds(vector_arg<2>(v, "velocity")));
+          },
+          py::arg("velocity"), "(left, right) wheel speeds [rad/s] for (v, omega).")
+      .def(
+          "velocity",
+          [](const DD& d, const py::object& s) {
+            return to_array(d.velocity(vector_arg<2>(s, "speeds")));
+          },
+          py::arg("speeds"), "(v, omega) of (left, right) wheel speeds.")
+      .def(
+          "wheel_torques",
+          [](const DD& d, const py::object& w) {
+            return to_array(d.wheel_torques(vector_arg<2>(w, "wrench")));
+          },
+          py::arg("wrench"), "(left, right) wheel torques [N m] for (F, N).")
+      .def(
+          "wrench",
+          [](const DD& d, const py::object& t) {
+            return to_array(d.wrench(vector_arg<2>(t, "torques")));
+          },
+          py::arg("torques"), "(F, N) of (left, right) wheel torques.")
+      .def(
+          "limit_speeds",
+          [](const DD& d, const py::object& s) {
+            return to_array(d.limit_speeds(vector_arg<2>(s, "speeds")));
+          },
+          py::arg("speeds"), "Wheel speeds within max_wheel_speed (params.mode).")
+      .def(
+          "limit_torques",
+          [](const DD& d, const py::object& t) {
+            return to_array(d.limit_torques(vector_arg<2>(t, "torques")));
+          },
+          py::arg("torques"), "Wheel torques within max_wheel_torque (params.mode).")
+      .def(
+          "achievable_velocity",
+          [](const DD& d, const py::object& v) {
+            return to_array(d.achievable_velocity(vector_arg<2>(v, "command")));
+          },
+          py::arg("command"), "The (v, omega) the wheels can deliver of a command.")
+      .def(
+          "achievable_wrench",
+          [](const DD& d, const py::object& w) {
+            return to_array(d.achievable_wrench(vector_arg<2>(w, "command")));
+          },
+          py::arg("command"), "The (F, N) the wheels can deliver of a command.")
+      .def_property_readonly("params", &DD::params, "the geometry and limits (a copy)");
+
+  // Section III: the coordinates (3) and the inputs of the (double) integrator.
+  m.def(
+      "to_power_form",
+      [](const py::object& pose) { return to_array(to_power_form(vector_arg<3>(pose, "pose"))); },
+      py::arg("pose"), "z = (theta, x cos + y sin, x sin - y cos) of a pose.");
+  m.def(
+      "to_integrator",
+      [](const py::object& pose) { return to_array(to_integrator(vector_arg<3>(pose, "pose"))); },
+      py::arg("pose"), "The nonholonomic integrator's x = (x1, x2, x3) of a pose, (3).");
+  m.def(
+      "pose_from_integrator",
+      [](const py::object& x) {
+        return to_array(pose_from_integrator<double>(vector_arg<3>(x, "x")));
+      },
+      py::arg("x"), "The pose of integrator coordinates: the inverse of to_integrator().");
+  m.def(
+      "velocity_to_integrator_input",
+      [](const py::object& pose, const py::object& velocity) {
+        return to_array(velocity_to_integrator_input<double>(vector_arg<3>(pose, "pose"),
+                                                             vector_arg<2>(velocity, "velocity")));
+      },
+      py::arg("pose"), py::arg("velocity"), "u = (u1, u2) of (v, omega) at a pose.");
+  m.def(
+      "integrator_input_to_velocity",
+      [](const py::object& pose, const py::object& u) {
+        return to_array(integrator_input_to_velocity<double>(vector_arg<3>(pose, "pose"),
+                                                             vector_arg<2>(u, "u")));
+      },
+      py::arg("pose"), py::arg("u"), "(v, omega) of u at a pose: the inverse.");
+  m.def(
+      "to_double_integrator",
+      [](const py::object& state) {
+        return to_array(to_double_integrator<double>(vector_arg<5>(state, "state")));
+      },
+      py::arg("state"), "The extended double integrator's (x1, x2, x3, x1', x2') of a state.");
+  m.def(
+      "state_from_double_integrator",
+      [](const py::object& rho) {
+        return to_array(state_from_double_integrator<double>(vector_arg<5>(rho, "rho")));
+      },
+      py::arg("rho"), "The dynamic state of double-integrator coordinates: the inverse.");
+  m.def(
+      "wrench_to_integrator_input",
+      [](const py::object& state, const py::object& wrench, const DynamicModelParamsd& model) {
+        return to_array(wrench_to_integrator_input<double>(vector_arg<5>(state, "state"),
+                                                           vector_arg<2>(wrench, "wrench"), model));
+      },
+      py::arg("state"), py::arg("wrench"), py::arg("model") = DynamicModelParamsd{},
+      "u = (x1'', x2'') of (F, N) at a state.");
+  m.def(
+      "integrator_input_to_wrench",
+      [](const py::object& state, const py::object& u, const DynamicModelParamsd& model) {
+        return to_array(integrator_input_to_wrench<double>(vector_arg<5>(state, "state"),
+                                                           vector_arg<2>(u, "u"), model));
+      },
+      py::arg("state"), py::arg("u"), py::arg("model") = DynamicModelParamsd{},
+      "(F, N) of u at a state: the inverse.");
+  m.def(
+      "singularity_measure",
+      [](const py::object& x) { return singularity_measure(vector_arg<3>(x, "x")); }, py::arg("x"),
+      "eta = x3 / sqrt(x1^2 + x2^2) of integrator coordinates (+-inf on x1 = x2 = 0, x3 != 0; "
+      "0 at the origin).");
+  m.def(
+      "wrap_angle", [](double angle) { return wrap_angle(angle); }, py::arg("angle"),
+      "The angle [rad] wrapped into (-pi, pi].");
+
+  m.def(
+      "tune_practical", [](const KinematicRobotd& robot) { return tune_practical(robot); },
+      py::arg("robot"),
+      "PracticalKinematicParams for a robot's |v|, |omega| and control period (every rate k "
+      "with k T <= 0.5). Raises InvalidParameter for a bad robot.");
+  m.def(
+      "tune_practical", [](const DynamicRobotd& robot) { return tune_practical(robot); },
+      py::arg("robot"), "PracticalDynamicParams for a force-driven robot.");
+}
+
+}  // namespace unicycle_control::python

@@ -1,0 +1,20 @@
+# pytest under ctest, with the interpreter the module was built for. conftest.py imports the
+# module from this build tree only, and fails the run if a test file contributes no test (pytest
+# itself exits 5 when it collects nothing). The parking tests compare with the C++ example.
+set(parking_args)
+if(TARGET parallel_parking)
+  set(parking_args --parallel-parking $<TARGET_FILE:parallel_parking>)
+endif()
+add_test(NAME python_module
+  COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}
+    --module-dir $<TARGET_FILE_DIR:unicycle_control_python> ${parking_args}
+    --work-dir ${CMAKE_CURRENT_BINARY_DIR}/work)
+set_tests_properties(python_module PROPERTIES TIMEOUT 300)
+
+# `cmake --install --component python` into a staging prefix, then import from there alone.
+set(python_stage ${CMAKE_CURRENT_BINARY_DIR}/stage)
+add_test(NAME python_module_install
+  COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${python_stage}/${UNICYCLE_CONTROL_PYTHON_INSTALL_DIR}
+    ${CMAKE_COMMAND} -DPREFIX=${python_stage} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+      -DPYTHON=${Python3_EXECUTABLE} -DPACKAGES=${python_stage}/${UNICYCLE_CONTROL_PYTHON_INSTALL_DIR}
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/check_install.cmake)

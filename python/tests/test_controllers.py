@@ -1,0 +1,115 @@
+"""Controllers and ControlLoop: law (6) in closed form, the hysteresis, finite commands on the
+singular set, limits kept, and a non-finite measurement answered with zero and its status."""
+import math
+
+import numpy as np
+import pytest
+import unicycle_control as uc
+
+rng = np.random.default_rng(7)
+
+KINEMATIC = [(uc.KinematicController, uc.KinematicControllerParams),
+             (uc.PracticalKinematicController, uc.PracticalKinematicParams)]
+DYNAMIC = [(uc.DynamicController, uc.DynamicControllerParams),
+           (uc.TrackedKinematicController, uc.VelocityTrackingParams),
+           (uc.PracticalDynamicController, uc.PracticalDynamicParams)]
+LIMITS = {uc.KinematicControllerParams: uc.VelocityLimits,
+          uc.PracticalKinematicParams: uc.VelocityLimits}
+
+
+def integrator(pose):
+    """(3) by hand: x1 = theta, x2 = z2, x3 = theta z2 - 2 z3."""
+    x, y, theta = pose
+    z2 = x * math.cos(theta) + y * math.sin(theta)
+    z3 = x * math.sin(theta) - y * math.cos(theta)
+    return theta, z2, theta * z2 - 2 * z3, z3
+
+
+def test_kinematic_invariant_command_is_law_6():
+    k1, k2 = 0.6, 0.9
+    controller = uc.KinematicController()
+    for _ in range(50):
+        pose = rng.uniform(-2, 2, 3)
+        x1, x2, x3, z3 = integrator(pose)
+        r2 = x1 * x1 + x2 * x2
+        u1 = -k1 * x1 + k2 * x3 / r2 * x2
+        u2 = -k1 * x2 - k2 * x3 / r2 * x1
+        expected = [u2 + z3 * u1, u1]  # v = u2 + z3 u1, omega = u1
+        np.testing.assert_allclose(controller.command(pose, uc.Law.INVARIANT), expected,
+                                   rtol=1e-12, atol=1e-12)
+        eta = x3 / math.sqrt(r2)
+        law = uc.Law.SINGULARITY if abs(eta) >= 3.0 else uc.Law.INVARIANT
+        out = controller.compute(pose)
+        assert out.law == law == controller.select_law(pose)
+        np.testing.assert_array_equal(out.input, controller.command(pose, law))
+        np.testing.assert_array_equal(controller(pose), out.input)
+
+
+def test_hysteresis_needs_the_previous_law():
+    controller = uc.KinematicController(uc.KinematicControllerParams(eta_bar=3.0, eta_hysteresis=1.0))
+    pose = uc.pose_from_integrator([0.3, 0.4, 1.75])  # r = 0.5, eta = 3.5
+    assert controller.compute(pose).law == uc.Law.SINGULARITY
+    assert controller.compute(pose, uc.Law.INVARIANT).law == uc.Law.INVARIANT
+    assert controller.compute(pose, previous=uc.Law.SINGULARITY).law == uc.Law.SINGULARITY
+
+
+@pytest.mark.parametrize("controller, params", KINEMATIC + DYNAMIC)
+def test_commands_are_finite_on_the_singular_set_and_at_the_origin(controller, params):
+    c = controller(params())
+    for pose in ([0.0, 0.0, 0.0], [0.0, 2.0, 0.0], [0.0, -1e-300, 0.0], [1e-300, 0.0, 0.0]):
+        state = pose if c.state_size == 3 else pose + [0.0, 0.0]
+        for law in (uc.Law.SINGULARITY, uc.Law.INVARIANT):
+            assert np.all(np.isfinite(c.command(state, law))), (pose, law)
+        out = c.compute(state)
+        assert np.all(np.isfinite(out.input)) and out.law in (uc.Law.SINGULARITY, uc.Law.INVARIANT)
+        assert np.all(np.isfinite(c.stop(state)))
+
+
+def test_practical_kinematic_keeps_its_limits():
+    params = uc.PracticalKinematicParams(max_speed=0.5, max_turn_rate=1.5)
+    c = uc.PracticalKinematicController(params)
+    for _ in range(200):
+        v, w = c(rng.uniform(-5, 5, 3))
+        assert abs(v) <= 0.5 + 1e-12 and abs(w) <= 1.5 + 1e-12
+
+
+@pytest.mark.parametrize("controller, params", KINEMATIC + DYNAMIC)
+def test_non_finite_measurement_commands_zero_with_its_status(controller, params):
+    limits = LIMITS.get(params, uc.WrenchLimits)()
+    loop = uc.ControlLoop(params(), uc.ControlLoopParams(), limits)
+    n = loop.state_size
+    start = [1.0, 1.0, 0.0, 0.0, 0.0][:n]
+    first = loop.update(0.0, start)
+    assert first.status == uc.LoopStatus.RUNNING and np.any(first.command != 0)
+    for t, measured in ((0.01, [math.nan] + start[1:]), (0.02, start[:-1] + [math.inf]),
+                        (math.nan, start)):
+        out = loop.update(t, measured)
+        np.testing.assert_array_equal(out.command, [0.0, 0.0])
+        assert out.status == uc.LoopStatus.INVALID_MEASUREMENT == loop.status
+        np.testing.assert_array_equal(loop.command, [0.0, 0.0])
+    assert loop.update(0.03, start).status == uc.LoopStatus.RUNNING
+
+
+def test_loop_goal_frame_and_state_size_checks():
+    loop = uc.ControlLoop(uc.KinematicControllerParams())
+    assert loop.set_goal([1.0, 2.0, 0.5]) and list(loop.goal) == [1.0, 2.0, 0.5]
+    assert not loop.set_goal([math.nan, 0.0, 0.0])
+    # The robot exactly at the goal: within tolerance, a zero command.
+    out = loop.update(0.0, [1.0, 2.0, 0.5])
+    assert out.status == uc.LoopStatus.GOAL_REACHED
+    np.testing.assert_allclose(out.command, [0.0, 0.0], atol=1e-15)
+    with pytest.raises(ValueError, match=r"measured must have shape \(3,\), got \(5,\)"):
+        loop.update(0.01, [1.0, 2.0, 0.5, 0.0, 0.0])
+    with pytest.raises(TypeError):
+        uc.ControlLoop(uc.KinematicControllerParams(), uc.ControlLoopParams(), uc.WrenchLimits())
+
+
+def test_safety_guard_stops_a_run_gone_wrong():
+    loop = uc.ControlLoop(uc.KinematicControllerParams(),
+                          uc.ControlLoopParams(safety=uc.SafetyGuard(max_distance_ratio=2.0)))
+    assert loop.update(0.0, [1.0, 1.0, 0.0]).status == uc.LoopStatus.RUNNING
+    out = loop.update(0.01, [5.0, 0.0, 0.0])  # 5 m away: beyond 2 x max(1.41 m, 1 m)
+    assert out.status == uc.LoopStatus.SAFETY_STOP and loop.safety_stopped
+    np.testing.assert_array_equal(out.command, [0.0, 0.0])
+    loop.reset()
+    assert not loop.safety_stopped

@@ -1,0 +1,104 @@
+"""Models, transforms, limits and the differential drive against their closed forms, round trips,
+and bad arrays rejected by name."""
+import math
+
+import numpy as np
+import pytest
+import unicycle_control as uc
+
+rng = np.random.default_rng(20261215)
+
+
+def random_pose():
+    return np.array([rng.uniform(-3, 3), rng.uniform(-3, 3), rng.uniform(-math.pi, math.pi)])
+
+
+def test_kinematic_model_is_equation_1():
+    for _ in range(20):
+        pose, (v, w) = random_pose(), rng.uniform(-2, 2, 2)
+        dot = uc.KinematicModel().derivative(pose, [v, w])
+        assert dot.shape == (3,) and dot.dtype == np.float64
+        np.testing.assert_allclose(dot, [v * math.cos(pose[2]), v * math.sin(pose[2]), w],
+                                   rtol=0, atol=1e-15)
+
+
+def test_dynamic_model_is_equation_2():
+    model = uc.DynamicModel(uc.DynamicModelParams(mass=4.0, inertia=2.5))
+    state = np.r_[random_pose(), 0.7, -0.3]
+    dot = model.derivative(state, [2.0, -1.0])
+    np.testing.assert_allclose(
+        dot, [0.7 * math.cos(state[2]), 0.7 * math.sin(state[2]), -0.3, 2.0 / 4.0, -1.0 / 2.5],
+        rtol=0, atol=1e-15)
+
+
+def test_transforms_round_trip():
+    model = uc.DynamicModelParams()
+    for _ in range(50):
+        pose = random_pose()
+        np.testing.assert_allclose(uc.pose_from_integrator(uc.to_integrator(pose)), pose,
+                                   rtol=0, atol=1e-12)
+        velocity = rng.uniform(-2, 2, 2)
+        u = uc.velocity_to_integrator_input(pose, velocity)
+        np.testing.assert_allclose(uc.integrator_input_to_velocity(pose, u), velocity,
+                                   rtol=0, atol=1e-12)
+        state = np.r_[pose, rng.uniform(-1, 1, 2)]
+        np.testing.assert_allclose(uc.state_from_double_integrator(uc.to_double_integrator(state)),
+                                   state, rtol=0, atol=1e-12)
+        wrench = rng.uniform(-20, 20, 2)
+        u = uc.wrench_to_integrator_input(state, wrench, model)
+        np.testing.assert_allclose(uc.integrator_input_to_wrench(state, u, model), wrench,
+                                   rtol=0, atol=1e-11)
+
+
+def test_coordinates_are_equation_3():
+    x, y, theta = 0.4, -1.3, 0.8
+    z2 = x * math.cos(theta) + y * math.sin(theta)
+    z3 = x * math.sin(theta) - y * math.cos(theta)
+    np.testing.assert_allclose(uc.to_power_form([x, y, theta]), [theta, z2, z3], atol=1e-15)
+    np.testing.assert_allclose(uc.to_integrator([x, y, theta]),
+                               [theta, z2, theta * z2 - 2 * z3], atol=1e-15)
+    assert uc.singularity_measure([3.0, 4.0, 10.0]) == pytest.approx(2.0, abs=1e-15)
+    assert uc.singularity_measure([0.0, 0.0, 1.0]) == math.inf
+    assert uc.singularity_measure([0.0, 0.0, 0.0]) == 0.0
+    assert uc.wrap_angle(3 * math.pi / 2) == pytest.approx(-math.pi / 2, abs=1e-15)
+
+
+def test_limits_clamp_or_keep_the_direction():
+    clamp = uc.VelocityLimits(max_speed=1.0, max_turn_rate=2.0)
+    np.testing.assert_array_equal(uc.limit([3.0, -1.0], clamp), [1.0, -1.0])
+    keep = uc.VelocityLimits(max_speed=1.0, max_turn_rate=2.0, mode=uc.LimitMode.PRESERVE_DIRECTION)
+    np.testing.assert_allclose(uc.limit([3.0, -1.0], keep), [1.0, -1.0 / 3.0], atol=1e-15)
+    np.testing.assert_array_equal(uc.limit([math.nan, 80.0], uc.WrenchLimits()), [0.0, 50.0])
+
+
+def test_differential_drive_round_trips_and_rolls():
+    drive = uc.DifferentialDrive(uc.DifferentialDriveParams(wheel_radius=0.1, track_width=0.5))
+    # Turning on the spot at 1 rad/s: the wheels roll 0.25 m/s in opposite directions.
+    np.testing.assert_allclose(drive.wheel_speeds([0.0, 1.0]), [-2.5, 2.5], atol=1e-15)
+    for _ in range(20):
+        velocity, wrench = rng.uniform(-1, 1, 2), rng.uniform(-5, 5, 2)
+        np.testing.assert_allclose(drive.velocity(drive.wheel_speeds(velocity)), velocity,
+                                   atol=1e-14)
+        np.testing.assert_allclose(drive.wrench(drive.wheel_torques(wrench)), wrench, atol=1e-13)
+    fast = drive.achievable_velocity([10.0, 0.0])
+    assert np.all(np.abs(drive.wheel_speeds(fast)) <= drive.params.max_wheel_speed + 1e-12)
+
+
+@pytest.mark.parametrize("value, error, words", [
+    ([1.0, 2.0], ValueError, "pose must have shape (3,), got (2,)"),
+    (np.zeros((3, 1)), ValueError, "pose must have shape (3,), got (3, 1)"),
+    ([[1, 2], [3]], ValueError, "pose must be 3 real numbers"),
+    ("abc", TypeError, "pose must hold real numbers"),
+    (None, TypeError, "pose must hold real numbers"),
+    (np.zeros(3, dtype=complex), TypeError, "pose must hold real numbers, got dtype complex128"),
+])
+def test_bad_arrays_are_refused_by_argument_name(value, error, words):
+    with pytest.raises(error) as info:
+        uc.KinematicModel().derivative(value, [0.0, 0.0])
+    assert words in str(info.value)
+
+
+def test_any_real_array_like_is_accepted():
+    expected = uc.to_integrator(np.array([1.0, 2.0, 0.5]))
+    for value in ([1, 2, 0.5], (1.0, 2.0, 0.5), np.array([1, 2, 0.5], dtype=np.float32)):
+        np.testing.assert_allclose(uc.to_integrator(value), expected, atol=1e-7)
