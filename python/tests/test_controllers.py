@@ -46,7 +46,8 @@ def test_kinematic_invariant_command_is_law_6():
 
 
 def test_hysteresis_needs_the_previous_law():
-    controller = uc.KinematicController(uc.KinematicControllerParams(eta_bar=3.0, eta_hysteresis=1.0))
+    params = uc.KinematicControllerParams(eta_bar=3.0, eta_hysteresis=1.0)
+    controller = uc.KinematicController(params)
     pose = uc.pose_from_integrator([0.3, 0.4, 1.75])  # r = 0.5, eta = 3.5
     assert controller.compute(pose).law == uc.Law.SINGULARITY
     assert controller.compute(pose, uc.Law.INVARIANT).law == uc.Law.INVARIANT

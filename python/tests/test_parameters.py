@@ -19,7 +19,8 @@ def test_defaults_are_table_1():
     assert (k.singularity.ks, k.singularity.kp) == (2.0, 0.9)
     d = uc.DynamicControllerParams()
     gains = TABLE1["dynamic"]
-    assert (d.invariant.k1, d.invariant.k2, d.invariant.k3) == (gains["k1"], gains["k2"], gains["k3"])
+    assert (d.invariant.k1, d.invariant.k2, d.invariant.k3) == (
+        gains["k1"], gains["k2"], gains["k3"])
     assert (d.singularity.ks1, d.singularity.ks2, d.singularity.kd) == (
         gains["ks1"], gains["ks2"], gains["kd"])
     assert (d.model.mass, d.model.inertia) == (TABLE1["mass"], TABLE1["inertia"])
@@ -67,14 +68,16 @@ def test_equality_and_copies_are_by_value():
 
 def test_repr_names_every_field():
     text = repr(uc.PracticalDynamicParams())
-    for name in ("kinematic=", "noise_floor=0.1", "braking_fraction=0.5", "model=DynamicModelParams("):
+    for name in ("kinematic=", "noise_floor=0.1", "braking_fraction=0.5",
+                 "model=DynamicModelParams("):
         assert name in text
 
 
 @pytest.mark.parametrize("make, field, value", [
     (lambda: uc.KinematicController(uc.KinematicControllerParams(eta_bar=-1.0)),
      "KinematicControllerParams::eta_bar", "-1"),
-    (lambda: uc.DynamicController(uc.DynamicControllerParams(model=uc.DynamicModelParams(mass=0.0))),
+    (lambda: uc.DynamicController(
+        uc.DynamicControllerParams(model=uc.DynamicModelParams(mass=0.0))),
      "DynamicModelParams::mass", "0"),
     (lambda: uc.TrackedKinematicController(uc.VelocityTrackingParams(force_gain=math.nan)),
      "VelocityTrackingParams::force_gain", "nan"),

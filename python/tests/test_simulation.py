@@ -114,7 +114,9 @@ def test_dynamic_invariant_closed_loop_is_the_damped_oscillator():
                       uc.SimulationOptions(dt=1e-3, duration=5.0))
     assert np.all(run.law == int(uc.Law.INVARIANT))
     x, y, theta = run.state[:, 0], run.state[:, 1], run.state[:, 2]
-    x3 = theta * (x * np.cos(theta) + y * np.sin(theta)) - 2 * (x * np.sin(theta) - y * np.cos(theta))
+    z2 = x * np.cos(theta) + y * np.sin(theta)
+    z3 = x * np.sin(theta) - y * np.cos(theta)
+    x3 = theta * z2 - 2 * z3
     a, b = k2 / 2, math.sqrt(k3 - k2 * k2 / 4)
     expected = 0.5 * np.exp(-a * run.t) * (np.cos(b * run.t) + a / b * np.sin(b * run.t))
     np.testing.assert_allclose(x3, expected, rtol=0, atol=1e-9)
