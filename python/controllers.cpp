@@ -70,6 +70,12 @@ void bind_controller(py::module_& m, const char* name, const char* doc) {
   cls.attr("input_size") = 2;
 }
 
+/// A getter of the Python ControlLoop: f applied to whichever C++ loop it holds.
+template <typename F>
+auto on_loop(F f) {
+  return [f](const AnyLoop& l) { return std::visit(f, l.loop); };
+}
+
 template <typename Controller>
 AnyLoop make_loop(const typename Controller::Params& params, const ControlLoopParamsd& loop,
                   const std::optional<typename Controller::Limits>& limits) {
@@ -156,42 +162,22 @@ void bind_controllers(py::module_& m) {
           py::arg("t"), py::arg("measured"),
           "LoopOutput(command, law, status) for the measured state at time t [s]. A non-finite "
           "t or measurement commands zero with status INVALID_MEASUREMENT.")
-      .def_property_readonly(
-          "command",
-          [](const AnyLoop& l) {
-            return std::visit([](const auto& any) { return to_array(any.command()); }, l.loop);
-          },
-          "the last command")
-      .def_property_readonly(
-          "law",
-          [](const AnyLoop& l) {
-            return std::visit([](const auto& a) { return a.law(); }, l.loop);
-          },
-          "the active law")
-      .def_property_readonly(
-          "status",
-          [](const AnyLoop& l) {
-            return std::visit([](const auto& a) { return a.status(); }, l.loop);
-          },
-          "the last update's status")
-      .def_property_readonly(
-          "goal_reached",
-          [](const AnyLoop& l) {
-            return std::visit([](const auto& a) { return a.goal_reached(); }, l.loop);
-          },
-          "the goal has counted as reached since the last reset")
-      .def_property_readonly(
-          "safety_stopped",
-          [](const AnyLoop& l) {
-            return std::visit([](const auto& a) { return a.safety_stopped(); }, l.loop);
-          },
-          "the safety guard has tripped since the last reset")
-      .def_property_readonly(
-          "switch_count",
-          [](const AnyLoop& l) {
-            return std::visit([](const auto& a) { return a.switch_count(); }, l.loop);
-          },
-          "switches of law since the last reset")
+      .def_property_readonly("command",
+                             on_loop([](const auto& any) { return to_array(any.command()); }),
+                             "the last command")
+      .def_property_readonly("law", on_loop([](const auto& a) { return a.law(); }),
+                             "the active law")
+      .def_property_readonly("status", on_loop([](const auto& a) { return a.status(); }),
+                             "the last update's status")
+      .def_property_readonly("goal_reached",
+                             on_loop([](const auto& a) { return a.goal_reached(); }),
+                             "the goal has counted as reached since the last reset")
+      .def_property_readonly("safety_stopped",
+                             on_loop([](const auto& a) { return a.safety_stopped(); }),
+                             "the safety guard has tripped since the last reset")
+      .def_property_readonly("switch_count",
+                             on_loop([](const auto& a) { return a.switch_count(); }),
+                             "switches of law since the last reset")
       .def_property_readonly(
           "switch_times",
           [](const AnyLoop& l) {
@@ -206,24 +192,13 @@ void bind_controllers(py::module_& m) {
                 l.loop);
           },
           "the times [s] of the last (up to 32) switches, oldest first")
-      .def_property_readonly(
-          "goal",
-          [](const AnyLoop& l) {
-            return std::visit([](const auto& a) { return to_array(a.goal()); }, l.loop);
-          },
-          "the goal pose")
-      .def_property_readonly(
-          "controller",
-          [](const AnyLoop& l) {
-            return std::visit([](const auto& a) { return py::cast(a.controller()); }, l.loop);
-          },
-          "the controller (a copy)")
-      .def_property_readonly(
-          "params",
-          [](const AnyLoop& l) {
-            return std::visit([](const auto& a) { return a.params(); }, l.loop);
-          },
-          "the loop's parameters (a copy)")
+      .def_property_readonly("goal", on_loop([](const auto& a) { return to_array(a.goal()); }),
+                             "the goal pose")
+      .def_property_readonly("controller",
+                             on_loop([](const auto& a) { return py::cast(a.controller()); }),
+                             "the controller (a copy)")
+      .def_property_readonly("params", on_loop([](const auto& a) { return a.params(); }),
+                             "the loop's parameters (a copy)")
       .def_property_readonly(
           "state_size",
           [](const AnyLoop& l) {

@@ -4,6 +4,17 @@
 #include <unicycle_control/unicycle_control.hpp>
 
 namespace unicycle_control::python {
+namespace {
+
+/// A const member function of one typed vector, as a method taking any array-like by name.
+template <typename Class, typename Result, typename Argument>
+auto vector_method(Result (Class::*method)(const Argument&) const noexcept, const char* name) {
+  return [method, name](const Class& self, const py::object& value) {
+    return to_array((self.*method)(vector_arg<Argument::RowsAtCompileTime>(value, name)));
+  };
+}
+
+}  // namespace
 
 void bind_models(py::module_& m) {
   py::class_<KinematicModeld> kinematic(
@@ -59,54 +70,22 @@ void bind_models(py::module_& m) {
       .def(py::init<const DifferentialDriveParamsd&>(),
            py::arg("params") = DifferentialDriveParamsd{},
            "Raises InvalidParameter if a field is not positive.")
-      .def(
-          "wheel_speeds",
-          [](const DD& d, const py::object& v) {
-            return to_array(d.wheel_speeds(vector_arg<2>(v, "velocity")));
-          },
-          py::arg("velocity"), "(left, right) wheel speeds [rad/s] for (v, omega).")
-      .def(
-          "velocity",
-          [](const DD& d, const py::object& s) {
-            return to_array(d.velocity(vector_arg<2>(s, "speeds")));
-          },
-          py::arg("speeds"), "(v, omega) of (left, right) wheel speeds.")
-      .def(
-          "wheel_torques",
-          [](const DD& d, const py::object& w) {
-            return to_array(d.wheel_torques(vector_arg<2>(w, "wrench")));
-          },
-          py::arg("wrench"), "(left, right) wheel torques [N m] for (F, N).")
-      .def(
-          "wrench",
-          [](const DD& d, const py::object& t) {
-            return to_array(d.wrench(vector_arg<2>(t, "torques")));
-          },
-          py::arg("torques"), "(F, N) of (left, right) wheel torques.")
-      .def(
-          "limit_speeds",
-          [](const DD& d, const py::object& s) {
-            return to_array(d.limit_speeds(vector_arg<2>(s, "speeds")));
-          },
-          py::arg("speeds"), "Wheel speeds within max_wheel_speed (params.mode).")
-      .def(
-          "limit_torques",
-          [](const DD& d, const py::object& t) {
-            return to_array(d.limit_torques(vector_arg<2>(t, "torques")));
-          },
-          py::arg("torques"), "Wheel torques within max_wheel_torque (params.mode).")
-      .def(
-          "achievable_velocity",
-          [](const DD& d, const py::object& v) {
-            return to_array(d.achievable_velocity(vector_arg<2>(v, "command")));
-          },
-          py::arg("command"), "The (v, omega) the wheels can deliver of a command.")
-      .def(
-          "achievable_wrench",
-          [](const DD& d, const py::object& w) {
-            return to_array(d.achievable_wrench(vector_arg<2>(w, "command")));
-          },
-          py::arg("command"), "The (F, N) the wheels can deliver of a command.")
+      .def("wheel_speeds", vector_method(&DD::wheel_speeds, "velocity"), py::arg("velocity"),
+           "(left, right) wheel speeds [rad/s] for (v, omega).")
+      .def("velocity", vector_method(&DD::velocity, "speeds"), py::arg("speeds"),
+           "(v, omega) of (left, right) wheel speeds.")
+      .def("wheel_torques", vector_method(&DD::wheel_torques, "wrench"), py::arg("wrench"),
+           "(left, right) wheel torques [N m] for (F, N).")
+      .def("wrench", vector_method(&DD::wrench, "torques"), py::arg("torques"),
+           "(F, N) of (left, right) wheel torques.")
+      .def("limit_speeds", vector_method(&DD::limit_speeds, "speeds"), py::arg("speeds"),
+           "Wheel speeds within max_wheel_speed (params.mode).")
+      .def("limit_torques", vector_method(&DD::limit_torques, "torques"), py::arg("torques"),
+           "Wheel torques within max_wheel_torque (params.mode).")
+      .def("achievable_velocity", vector_method(&DD::achievable_velocity, "command"),
+           py::arg("command"), "The (v, omega) the wheels can deliver of a command.")
+      .def("achievable_wrench", vector_method(&DD::achievable_wrench, "command"),
+           py::arg("command"), "The (F, N) the wheels can deliver of a command.")
       .def_property_readonly("params", &DD::params, "the geometry and limits (a copy)");
 
   // Section III: the coordinates (3) and the inputs of the (double) integrator.
