@@ -85,12 +85,41 @@ Scalar practical_start_heading(const Pose<Scalar>& pose, const Scalar& eta_bar) 
                                                                   : theta;
 }
 
+// What the two practical Specs share: the integrator coordinates (3) of the pose, the floored law
+// (6) and the escape law, the floored η switch and the start heading. Spec::switched(params) is
+// where each keeps its PracticalKinematicParams.
+template <typename Spec, typename Scalar>
+struct PracticalSpecCommon {
+  using Coordinates = IntegratorState<Scalar>;
+  using InvariantLaw = FlooredInvariantLaw<Scalar>;
+  using SingularityLaw = EscapeLaw<Scalar>;
+
+  template <typename State>
+  UNICYCLE_CONTROL_INLINE static Coordinates coordinates(const PowerForm<Scalar>& z,
+                                                         const State& /*state*/) noexcept {
+    return integrator_from_power_form(z);
+  }
+
+  template <typename Params>
+  UNICYCLE_CONTROL_INLINE static Law select_law(const Coordinates& x, const Scalar& threshold,
+                                                const Params& params) noexcept {
+    return select_law_floored(x, threshold, Spec::switched(params).invariant.noise_floor);
+  }
+
+  template <typename State, typename Params>
+  static Scalar start_heading(const State& state, const Params& params) noexcept {
+    return practical_start_heading(Pose<Scalar>(state.template head<3>()),
+                                   Spec::switched(params).eta_bar);
+  }
+};
+
 }  // namespace detail
 
 /// @brief The kinematic unicycle (1a) under the practical mode: x from (3), laws (6) and the
 /// escape law, (v, ω) from the inverse input transform of (4), scaled into the bounds.
 template <typename ScalarType>
-struct PracticalKinematicControllerSpec {
+struct PracticalKinematicControllerSpec
+    : detail::PracticalSpecCommon<PracticalKinematicControllerSpec<ScalarType>, ScalarType> {
   /// @brief The scalar type (float, double or a custom one).
   using Scalar = ScalarType;
   /// @brief The state type.
@@ -101,30 +130,14 @@ struct PracticalKinematicControllerSpec {
   using Params = PracticalKinematicParams<Scalar>;
   /// @brief The input bounds a ControlLoop may apply.
   using Limits = VelocityLimits<Scalar>;
-  /// @brief The integrator coordinates the laws act on.
-  using Coordinates = IntegratorState<Scalar>;
-  /// @brief The converging law: (6), (8), or (6) with a noise floor.
-  using InvariantLaw = FlooredInvariantLaw<Scalar>;
-  /// @brief The law on D_η̄: (7), (9), or the escape law.
-  using SingularityLaw = EscapeLaw<Scalar>;
+  // Coordinates, InvariantLaw, SingularityLaw, coordinates(), select_law() (the η switch with
+  // the noise floor) and start_heading() (θ, or θ ∓ 2π where that starts in the invariant
+  // region and θ does not) come from the common base.
 
   /// @brief Where the gains, η̄ and hysteresis are: the parameters themselves.
   static const Params& switched(const Params& params) noexcept { return params; }
   /// @brief As switched(const Params&), to set them.
   static Params& switched(Params& params) noexcept { return params; }
-
-  /// @brief The coordinates the laws act on, from the power form @p z (and the state).
-
-  UNICYCLE_CONTROL_INLINE static Coordinates coordinates(const PowerForm<Scalar>& z,
-                                                         const State& /*pose*/) noexcept {
-    return detail::integrator_from_power_form(z);
-  }
-
-  /// @brief The η switch with the noise floor.
-  UNICYCLE_CONTROL_INLINE static Law select_law(const Coordinates& x, const Scalar& threshold,
-                                                const Params& params) noexcept {
-    return select_law_floored(x, threshold, params.invariant.noise_floor);
-  }
 
   /// @brief The robot input for the laws\' input @p u at @p z.
 
@@ -137,11 +150,6 @@ struct PracticalKinematicControllerSpec {
   /// @brief Standing still.
   static Input stop(const State& /*pose*/, const Params& /*params*/) noexcept {
     return Input::Zero();
-  }
-
-  /// @brief θ, or θ ∓ 2π where that starts in the invariant region and θ does not.
-  static Scalar start_heading(const State& pose, const Params& params) noexcept {
-    return detail::practical_start_heading(pose, params.eta_bar);
   }
 };
 
@@ -188,7 +196,8 @@ struct PracticalDynamicParams {
 /// @brief The dynamic unicycle (1b) under the practical mode: the practical kinematic command
 /// on the pose, tracked by F = m b_v (v_ref − v), N = I b_ω (ω_ref − ω), clamped.
 template <typename ScalarType>
-struct PracticalDynamicControllerSpec {
+struct PracticalDynamicControllerSpec
+    : detail::PracticalSpecCommon<PracticalDynamicControllerSpec<ScalarType>, ScalarType> {
   /// @brief The scalar type (float, double or a custom one).
   using Scalar = ScalarType;
   /// @brief The state type.
@@ -199,12 +208,8 @@ struct PracticalDynamicControllerSpec {
   using Params = PracticalDynamicParams<Scalar>;
   /// @brief The input bounds a ControlLoop may apply.
   using Limits = WrenchLimits<Scalar>;
-  /// @brief The integrator coordinates the laws act on.
-  using Coordinates = IntegratorState<Scalar>;
-  /// @brief The converging law: (6), (8), or (6) with a noise floor.
-  using InvariantLaw = FlooredInvariantLaw<Scalar>;
-  /// @brief The law on D_η̄: (7), (9), or the escape law.
-  using SingularityLaw = EscapeLaw<Scalar>;
+  // Coordinates, the laws, coordinates(), select_law() and start_heading() (on the pose): as
+  // the kinematic spec's, from the common base.
 
   /// @brief Where the gains, η̄ and hysteresis are: the reference's parameters.
   static const PracticalKinematicParams<Scalar>& switched(const Params& params) noexcept {
@@ -213,19 +218,6 @@ struct PracticalDynamicControllerSpec {
   /// @brief As switched(const Params&), to set them.
   static PracticalKinematicParams<Scalar>& switched(Params& params) noexcept {
     return params.kinematic;
-  }
-
-  /// @brief The coordinates the laws act on, from the power form @p z (and the state).
-
-  UNICYCLE_CONTROL_INLINE static Coordinates coordinates(const PowerForm<Scalar>& z,
-                                                         const State& /*state*/) noexcept {
-    return detail::integrator_from_power_form(z);
-  }
-
-  /// @brief The η switch with the noise floor.
-  UNICYCLE_CONTROL_INLINE static Law select_law(const Coordinates& x, const Scalar& threshold,
-                                                const Params& params) noexcept {
-    return select_law_floored(x, threshold, params.kinematic.invariant.noise_floor);
   }
 
   /// @brief The robot input for the laws\' input @p u at @p z.
@@ -252,12 +244,6 @@ struct PracticalDynamicControllerSpec {
   /// @brief Braking to rest: the tracking of (v, ω) = 0.
   static Input stop(const State& state, const Params& params) noexcept {
     return track(state, Velocity<Scalar>::Zero(), params);
-  }
-
-  /// @brief As the kinematic spec's, on the pose.
-  static Scalar start_heading(const State& state, const Params& params) noexcept {
-    return detail::practical_start_heading(Pose<Scalar>(state.template head<3>()),
-                                           params.kinematic.eta_bar);
   }
 
  private:
