@@ -140,7 +140,7 @@ Outcome run_one(const Options& o, const Model& model, Loop& loop, const uc::Pose
   std::deque<Input> pending(static_cast<std::size_t>(o.delay), Input::Zero());
   const auto actuate = [&](double, const State&, const Input& command) {
     pending.push_back(limit(command));
-    const Input out = pending.front();
+    Input out = pending.front();
     pending.pop_front();
     return out;
   };
@@ -190,6 +190,15 @@ Outcome run_one(const Options& o, const Model& model, Loop& loop, const uc::Pose
   return r;
 }
 
+// The practical mode's loop on either robot: it stops at the goal once kSettleUpdates
+// consecutive updates are within tolerance (so measurement noise cannot latch the stop early).
+uc::ControlLoopParamsd practical_loop_params() {
+  uc::ControlLoopParamsd p;
+  p.stop_at_goal = true;
+  p.settle_updates = kSettleUpdates;
+  return p;
+}
+
 Outcome run_controller(const Options& o, const std::string& name, long index,
                        Path* path = nullptr) {
   const uc::Posed start = start_pose(o, index);
@@ -207,10 +216,8 @@ Outcome run_controller(const Options& o, const std::string& name, long index,
       robot.max_speed = o.limit_a;
       robot.max_turn_rate = o.limit_b;
       robot.control_period = 1.0 / o.rate;
-      uc::ControlLoopParamsd lp;
-      lp.stop_at_goal = true;
-      lp.settle_updates = kSettleUpdates;
-      uc::ControlLoop<uc::PracticalKinematicControllerd> loop(uc::tune_practical(robot), lp);
+      uc::ControlLoop<uc::PracticalKinematicControllerd> loop(uc::tune_practical(robot),
+                                                              practical_loop_params());
       return run_one(o, model, loop, start, index, limit, path);
     }
     if (name == "graceful") {
@@ -250,10 +257,8 @@ Outcome run_controller(const Options& o, const std::string& name, long index,
     robot.max_speed = kReferenceLimits.max_speed;
     robot.max_turn_rate = kReferenceLimits.max_turn_rate;
     robot.control_period = 1.0 / o.rate;
-    uc::ControlLoopParamsd lp;
-    lp.stop_at_goal = true;
-    lp.settle_updates = kSettleUpdates;
-    uc::ControlLoop<uc::PracticalDynamicControllerd> loop(uc::tune_practical(robot), lp);
+    uc::ControlLoop<uc::PracticalDynamicControllerd> loop(uc::tune_practical(robot),
+                                                          practical_loop_params());
     return run_one(o, model, loop, start, index, limit, path);
   }
   if (name == "paper-tracked") {
@@ -284,15 +289,6 @@ std::string format_time(double t) {
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%.2f", t);
   return buffer;
-}
-
-void draw_progress(long done, long total) {
-  const int width = 30;
-  const int filled = total > 0 ? static_cast<int>(width * done / total) : width;
-  std::fprintf(stderr, "\r[%s%s] %ld/%ld runs ",
-               std::string(static_cast<std::size_t>(filled), '#').c_str(),
-               std::string(static_cast<std::size_t>(width - filled), ' ').c_str(), done, total);
-  std::fflush(stderr);
 }
 
 Options parse(int argc, char** argv) {
@@ -403,7 +399,10 @@ Options parse(int argc, char** argv) {
     std::string name;
     while (std::getline(list, name, ',')) {
       if (std::find(known.begin(), known.end(), name) == known.end()) {
-        cli::fail("--controllers: unknown controller '" + name + "' for the " + robot + " robot");
+        std::string message = "--controllers: unknown controller '" + name;
+        message += "' for the ";
+        message += robot;
+        cli::fail(message + " robot");
       }
       o.controllers.push_back(name);
     }
@@ -458,16 +457,7 @@ int compare(const Options& o) {
     csv.emplace(o.csv, "--csv");
     csv->stream() << kRunHeader << '\n';
   }
-  std::thread bar;
-  std::atomic<bool> finished{false};
-  if (progress) {
-    bar = std::thread([&] {
-      while (!finished) {
-        draw_progress(done, starts * nc);
-        std::this_thread::sleep_for(std::chrono::milliseconds(200));
-      }
-    });
-  }
+  streaming::ProgressBar bar(progress, starts * nc, done, "runs");
   // Run i is start i / nc with controller i % nc; rows go out in that order as they complete.
   streaming::ordered_parallel<Outcome>(
       starts * nc, o.threads,
@@ -488,12 +478,7 @@ int compare(const Options& o) {
         csv->stream() << row << '\n';
       },
       done);
-  finished = true;
-  if (bar.joinable()) bar.join();
-  if (progress) {
-    draw_progress(done, starts * nc);
-    std::fprintf(stderr, "\n");
-  }
+  bar.finish();
 
   std::ostringstream summary;
   summary << kSummaryHeader << '\n';
@@ -506,7 +491,7 @@ int compare(const Options& o) {
               "excursion", "turn rate", "winding", "switches", "final p90", "held");
   for (long c = 0; c < nc; ++c) {
     const Tally& t = tallies[static_cast<std::size_t>(c)];
-    const double n = static_cast<double>(starts);
+    const auto n = static_cast<double>(starts);
     const double pct = 100.0 * static_cast<double>(t.reached) / n;
     const std::string t50 = format_time(t.reach.percentile(50));
     const std::string t90 = format_time(t.reach.percentile(90));

@@ -210,8 +210,7 @@ std::string format_settling(const std::optional<double>& t) {
   return buffer;
 }
 
-void write_csv(const std::string& path, const std::vector<std::pair<Kind, Run>>& runs) {
-  streaming::AtomicFile file(path, "--csv");  // complete or absent, never half written
+void write_csv(streaming::AtomicFile& file, const std::vector<std::pair<Kind, Run>>& runs) {
   std::ofstream& out = file.stream();
   out << "controller,t,x,y,theta,v,omega,F,N,mode,x1,x2,x3,eta\n";
   out.precision(17);  // max_digits10: the CSV reads back as the same doubles
@@ -247,16 +246,23 @@ int main(int argc, char** argv) {
       }
       return 0;
     }
+    // The CSV is opened (as FILE.partial, renamed once complete) and every run made before
+    // anything is printed: a path that cannot be written or a run the library refuses (too many
+    // steps, ...) prints its error alone.
+    std::optional<streaming::AtomicFile> csv;
+    if (!options.csv.empty()) csv.emplace(options.csv, "--csv");
+    std::vector<std::pair<Kind, Run>> runs;
+    for (Kind kind : options.kinds) {
+      runs.emplace_back(kind, simulate(kind, options, options.eta_bar));
+    }
     std::printf("parallel parking from (%g, %g, %g) at rest, eta_bar = %g, dt = %g s, %g s\n",
                 options.start[0], options.start[1], options.start[2], options.eta_bar, options.dt,
                 options.duration);
     if (options.control_period > 0) {
       std::printf("sampled-data control: period %g s, zero-order hold\n", options.control_period);
     }
-    std::vector<std::pair<Kind, Run>> runs;
-    for (Kind kind : options.kinds) {
-      runs.emplace_back(kind, simulate(kind, options, options.eta_bar));
-      const Summary s = summarise(runs.back().second, options.settle_band);
+    for (const auto& [kind, run] : runs) {
+      const Summary s = summarise(run, options.settle_band);
       std::printf("\n%s%s\n", name(kind),
                   kind == Kind::kConstrained ? " (kinematic, |F| and |N| limited)" : "");
       std::printf("  switches          %d at t = %s s\n", s.switches,
@@ -268,8 +274,8 @@ int main(int argc, char** argv) {
       std::printf("  peak |F|, |N|     %.1f N, %.1f N m\n", s.peak_force, s.peak_torque);
       std::printf("  final error       %.2e m, %.2e rad\n", s.final_distance, s.final_heading);
     }
-    if (!options.csv.empty()) {
-      write_csv(options.csv, runs);
+    if (csv) {
+      write_csv(*csv, runs);
       std::printf("\nwrote %s\n", options.csv.c_str());
     }
     return 0;

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <cstdio>
 #include <cstdlib>
@@ -20,6 +21,62 @@
 #include "cli.hpp"
 
 namespace streaming {
+
+/// A progress bar on stderr, redrawn every 200 ms from its own thread while `done` counts up to
+/// `total` (sweep and compare); nothing at all when not enabled. finish() draws the last state.
+class ProgressBar {
+ public:
+  ProgressBar(bool enabled, long total, const std::atomic<long>& done, const char* unit)
+      : enabled_(enabled), total_(total), done_(done), unit_(unit) {
+    if (!enabled_) return;
+    thread_ = std::thread([this] {
+      while (!finished_) {
+        draw();
+        std::this_thread::sleep_for(std::chrono::milliseconds(200));
+      }
+    });
+  }
+  ProgressBar(const ProgressBar&) = delete;
+  ProgressBar& operator=(const ProgressBar&) = delete;
+  ~ProgressBar() { stop(); }
+
+  void finish() {
+    if (!enabled_ || !stop()) return;
+    draw();
+    std::fprintf(stderr, "\n");
+  }
+
+ private:
+  bool stop() {
+    if (!thread_.joinable()) return false;
+    finished_ = true;
+    thread_.join();
+    return true;
+  }
+
+  void draw() const {
+    const int width = 30;
+    const long done = done_;
+    const int filled = total_ > 0 ? static_cast<int>(width * done / total_) : width;
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    const double rate = seconds > 0 ? static_cast<double>(done) / seconds : 0;
+    const double eta = rate > 0 ? static_cast<double>(total_ - done) / rate : 0;
+    std::fprintf(stderr, "\r[%s%s] %3ld%% %ld/%ld %s  %.1f/s  ETA %.0f s ",
+                 std::string(static_cast<std::size_t>(filled), '#').c_str(),
+                 std::string(static_cast<std::size_t>(width - filled), ' ').c_str(),
+                 total_ > 0 ? 100 * done / total_ : 100, done, total_, unit_, rate, eta);
+    std::fflush(stderr);
+  }
+
+  bool enabled_;
+  long total_;
+  const std::atomic<long>& done_;
+  const char* unit_;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+  std::atomic<bool> finished_{false};
+  std::thread thread_;
+};
 
 /// Runs `run(i)` for i = 0 .. count-1 on `threads` threads and calls `sink(i, result)` for each
 /// in order of i, from one thread at a time. At most 64 results per thread wait for their turn:

@@ -177,18 +177,6 @@ std::string row(const Outcome& r) {
   return buffer;
 }
 
-void draw_progress(long done, long total, double seconds) {
-  const int width = 30;
-  const int filled = total > 0 ? static_cast<int>(width * done / total) : width;
-  const double rate = seconds > 0 ? static_cast<double>(done) / seconds : 0;
-  const double eta = rate > 0 ? static_cast<double>(total - done) / rate : 0;
-  std::fprintf(stderr, "\r[%s%s] %3ld%% %ld/%ld  %.1f sims/s  ETA %.0f s ",
-               std::string(static_cast<std::size_t>(filled), '#').c_str(),
-               std::string(static_cast<std::size_t>(width - filled), ' ').c_str(),
-               total > 0 ? 100 * done / total : 100, done, total, rate, eta);
-  std::fflush(stderr);
-}
-
 int run(const RunOptions& o) {
   // Shard i/n runs poses k = i, i + n, ...: counted, not listed, so nothing grows with the total.
   const long count = o.shard < o.total() ? (o.total() - o.shard + o.shards - 1) / o.shards : 0;
@@ -204,16 +192,7 @@ int run(const RunOptions& o) {
   if (!o.output.empty()) file.emplace(o.output, "--output");
   std::ostream& out = file ? static_cast<std::ostream&>(file->stream()) : std::cout;
   out << kHeader << '\n';
-  std::thread reporter;
-  std::atomic<bool> finished{false};
-  if (progress) {
-    reporter = std::thread([&] {
-      while (!finished) {
-        draw_progress(done, count, seconds());
-        std::this_thread::sleep_for(std::chrono::milliseconds(200));
-      }
-    });
-  }
+  streaming::ProgressBar bar(progress, count, done, "sims");
   long reached = 0;
   // Rows are written as they complete, in index order; at most 64 per thread wait in memory.
   streaming::ordered_parallel<Outcome>(
@@ -227,13 +206,8 @@ int run(const RunOptions& o) {
         reached += r.reached ? 1 : 0;
       },
       done);
-  finished = true;
-  if (reporter.joinable()) reporter.join();
+  bar.finish();
   const double elapsed = seconds();
-  if (progress) {
-    draw_progress(done, count, elapsed);
-    std::fprintf(stderr, "\n");
-  }
   out.flush();
   if (!out) throw std::runtime_error("writing the output failed");
   if (file) file->commit();

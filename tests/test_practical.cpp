@@ -228,21 +228,30 @@ TEST_CASE("practical start heading turns the other way round only into the invar
   auto gen = test_support::rng(14);
   const PracticalKinematicParamsd p;
   const PracticalKinematicControllerd controller(p);
-  int shifted = 0;
+  int shifted_up = 0;    // θ < 0 turned to θ + 2π
+  int shifted_down = 0;  // θ > 0 turned to θ − 2π
   for (int i = 0; i < 2000; ++i) {
     const Posed pose = disc_start(gen);
     const double theta = controller.start_heading(pose);
     const double eta0 = std::abs(singularity_measure(to_integrator(pose)));
-    if (theta == pose[2]) continue;
-    ++shifted;
-    CHECK(std::abs(std::abs(theta - pose[2]) - 2 * kPi) < 1e-12);
+    if (theta == pose[2]) {
+      // Kept: in the region already, or the turn towards zero is too long or not into it.
+      Posed other = pose;
+      other[2] = pose[2] > 0 ? pose[2] - 2 * kPi : pose[2] + 2 * kPi;
+      CHECK((eta0 < p.eta_bar || std::abs(other[2]) > 1.5 * kPi ||
+             std::abs(singularity_measure(to_integrator(other))) >= p.eta_bar));
+      continue;
+    }
+    (pose[2] < 0 ? shifted_up : shifted_down) += 1;
+    CHECK(std::abs(theta - pose[2] - (pose[2] < 0 ? 2 * kPi : -2 * kPi)) < 1e-12);
     CHECK(std::abs(theta) <= 1.5 * kPi);
     CHECK(eta0 >= p.eta_bar);
     Posed turned = pose;
     turned[2] = theta;
     CHECK(std::abs(singularity_measure(to_integrator(turned))) < p.eta_bar);
   }
-  CHECK(shifted > 20);
+  CHECK(shifted_up > 10);
+  CHECK(shifted_down > 10);
   // On the boundary |η| = η̄ exactly the start is not in the invariant region, so the turn the
   // other way round is taken (the pose was found by walking y in ulps; with another libm's sin
   // and cos η may miss 4 by an ulp, and the check is skipped).
