@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -82,8 +83,8 @@ template <typename T>
 struct IsOptional<std::optional<T>> : std::true_type {};
 
 /// Binds T's fields as attributes, a keyword-only constructor whose defaults are T{}'s (the C++
-/// defaults, Table 1's where the paper gives them), a repr that shows every field, equality and
-/// copies by value, and validate().
+/// defaults, Table 1's where the paper gives them), a repr that shows every field, equality,
+/// copies and pickling by value, and validate().
 template <typename T, typename... Ms>
 py::class_<T>& def_fields(py::class_<T>& cls, const Field<T, Ms>&... fields) {
   const T defaults{};
@@ -133,6 +134,17 @@ py::class_<T>& def_fields(py::class_<T>& cls, const Field<T, Ms>&... fields) {
   cls.def(
       "__deepcopy__", [](const T& self, const py::dict& /*memo*/) { return T(self); },
       py::arg("memo"));
+  // Pickling (multiprocessing sends parameters to workers): the fields in order.
+  cls.def(py::pickle(
+      [fields...](const T& self) { return py::make_tuple(py::cast(self.*(fields.member))...); },
+      [fields...](const py::tuple& state) {
+        if (state.size() != sizeof...(Ms))
+          throw std::runtime_error("pickled state of the wrong size");
+        T t;
+        std::size_t i = 0;
+        ((t.*(fields.member) = state[i++].template cast<Ms>()), ...);
+        return t;
+      }));
   cls.def(
       "validate", [](const T& self) { self.validate(); },
       "Raises InvalidParameter (a ValueError) naming the first field out of range.");

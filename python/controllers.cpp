@@ -64,7 +64,14 @@ void bind_controller(py::module_& m, const char* name, const char* doc) {
             return to_array(c(state_arg<Controller>(state, "state")));
           },
           py::arg("state"), "compute(state).input")
-      .def_property_readonly("params", &Controller::params, "the parameters (a copy)");
+      .def_property_readonly(
+          // A lambda, not &Controller::params: that is SwitchedController's, a type Python
+          // does not know.
+          "params", [](const Controller& c) { return c.params(); }, "the parameters (a copy)")
+      .def(py::pickle([](const Controller& c) { return py::make_tuple(c.params()); },
+                      [](const py::tuple& state) {
+                        return Controller(state[0].cast<typename Controller::Params>());
+                      }));
   // Sizes as class attributes (a static property cannot carry a docstring).
   cls.attr("state_size") = kStateSize<Controller>;
   cls.attr("input_size") = 2;

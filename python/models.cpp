@@ -20,6 +20,8 @@ void bind_models(py::module_& m) {
   py::class_<KinematicModeld> kinematic(
       m, "KinematicModel", "The kinematic unicycle (1): state (x, y, theta), input (v, omega).");
   kinematic.def(py::init<>())
+      .def(py::pickle([](const KinematicModeld&) { return py::tuple(); },
+                      [](const py::tuple&) { return KinematicModeld(); }))
       .def(
           "derivative",
           [](const KinematicModeld& model, const py::object& pose, const py::object& velocity) {
@@ -44,7 +46,11 @@ void bind_models(py::module_& m) {
                 model.derivative(vector_arg<5>(state, "state"), vector_arg<2>(wrench, "wrench")));
           },
           py::arg("state"), py::arg("wrench"), "d(x, y, theta, v, omega)/dt for the input (F, N).")
-      .def_property_readonly("params", &DynamicModeld::params, "m and I (a copy)");
+      .def_property_readonly("params", &DynamicModeld::params, "m and I (a copy)")
+      .def(py::pickle([](const DynamicModeld& model) { return py::make_tuple(model.params()); },
+                      [](const py::tuple& state) {
+                        return DynamicModeld(state[0].cast<DynamicModelParamsd>());
+                      }));
   dynamic.attr("state_size") = 5;
   dynamic.attr("input_size") = 2;
 
@@ -86,7 +92,10 @@ void bind_models(py::module_& m) {
            py::arg("command"), "The (v, omega) the wheels can deliver of a command.")
       .def("achievable_wrench", vector_method(&DD::achievable_wrench, "command"),
            py::arg("command"), "The (F, N) the wheels can deliver of a command.")
-      .def_property_readonly("params", &DD::params, "the geometry and limits (a copy)");
+      .def_property_readonly("params", &DD::params, "the geometry and limits (a copy)")
+      .def(py::pickle(
+          [](const DD& d) { return py::make_tuple(d.params()); },
+          [](const py::tuple& state) { return DD(state[0].cast<DifferentialDriveParamsd>()); }));
 
   // Section III: the coordinates (3) and the inputs of the (double) integrator.
   m.def(

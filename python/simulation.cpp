@@ -167,7 +167,17 @@ void bind_simulation(py::module_& m) {
             return py::array_t<double>(static_cast<py::ssize_t>(times.size()), times.data());
           },
           "t [s] of the first record of each new law")
-      .def("__len__", [](const Trajectory& tr) { return tr.t.shape(0); });
+      .def("__len__", [](const Trajectory& tr) { return tr.t.shape(0); })
+      .def(py::pickle(  // a worker process's result, back through multiprocessing
+          [](const Trajectory& tr) {
+            return py::make_tuple(tr.t, tr.state, tr.command, tr.applied, tr.law, tr.status);
+          },
+          [](const py::tuple& s) {
+            return Trajectory{
+                s[0].cast<py::array_t<double>>(),      s[1].cast<py::array_t<double>>(),
+                s[2].cast<py::array_t<double>>(),      s[3].cast<py::array_t<double>>(),
+                s[4].cast<py::array_t<std::int8_t>>(), s[5].cast<py::array_t<std::int8_t>>()};
+          }));
 
   def_simulate<KinematicModeld, KinematicControllerd>(m, kSimulateDoc);
   def_simulate<KinematicModeld, PracticalKinematicControllerd>(m);

@@ -54,6 +54,22 @@ def test_hysteresis_needs_the_previous_law():
     assert controller.compute(pose, previous=uc.Law.SINGULARITY).law == uc.Law.SINGULARITY
 
 
+EDITED = {uc.KinematicControllerParams: {"eta_bar": 2.5},
+          uc.PracticalKinematicParams: {"max_speed": 0.5},
+          uc.DynamicControllerParams: {"eta_hysteresis": 0.5},
+          uc.VelocityTrackingParams: {"force_gain": 150.0},
+          uc.PracticalDynamicParams: {"max_force": 15.0}}
+
+
+@pytest.mark.parametrize("controller, params", KINEMATIC + DYNAMIC)
+def test_controller_keeps_its_params(controller, params):
+    p = params(**EDITED[params])
+    c = controller(p)
+    assert c.params == p != params()
+    loop = uc.ControlLoop(p)
+    assert loop.controller.params == p and type(loop.controller) is controller
+
+
 @pytest.mark.parametrize("controller, params", KINEMATIC + DYNAMIC)
 def test_commands_are_finite_on_the_singular_set_and_at_the_origin(controller, params):
     c = controller(params())
