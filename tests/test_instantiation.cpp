@@ -41,7 +41,20 @@ namespace unicycle_control {
   template class TrackedKinematicController<S>;                                     \
   template struct SimulationOptions<S>;                                             \
   template struct Trajectory<DynamicState<S>, Wrench<S>>;                           \
-  template struct Trajectory<Pose<S>, Velocity<S>>;
+  template struct Trajectory<Pose<S>, Velocity<S>>;                                 \
+  template struct SafetyGuard<S>;                                                   \
+  template struct FlooredInvariantGains<S>;                                         \
+  template class FlooredInvariantLaw<S>;                                            \
+  template struct EscapeGains<S>;                                                   \
+  template class EscapeLaw<S>;                                                      \
+  template struct PracticalKinematicParams<S>;                                      \
+  template class PracticalKinematicController<S>;                                   \
+  template struct PracticalDynamicParams<S>;                                        \
+  template class PracticalDynamicController<S>;                                     \
+  template class ControlLoop<PracticalKinematicController<S>>;                      \
+  template class ControlLoop<PracticalDynamicController<S>>;                        \
+  template struct KinematicRobot<S>;                                                \
+  template struct DynamicRobot<S>;
 
 UNICYCLE_CONTROL_INSTANTIATE(float)
 UNICYCLE_CONTROL_INSTANTIATE(double)

@@ -342,6 +342,10 @@ TEST_CASE("practical tuner output meets the sufficient conditions and the limits
       const PracticalKinematicParamsd p = tune_practical(robot);
       CHECK_NOTHROW(p.validate());
       CHECK(p.invariant.k2 > 2 * p.invariant.k1);  // bounded turning; Prop. 3.2's k2 > k1
+      // One of the two bounds binds: the turn rate (k1 = ω_max) or the sampling (the fastest
+      // rate uses the whole k T = 0.5).
+      CHECK(p.invariant.k1 <= turn);
+      CHECK((p.invariant.k1 == turn || std::abs(p.invariant.k2 * period - kMaxGainPeriod) < 1e-12));
       CHECK(p.invariant.k2 * period <= kMaxGainPeriod + 1e-12);
       CHECK(p.singularity.rate * period <= kMaxGainPeriod + 1e-12);
       CHECK(p.singularity.eta_exit < p.eta_bar);
@@ -357,6 +361,8 @@ TEST_CASE("practical tuner output meets the sufficient conditions and the limits
       CHECK(d.speed_bandwidth * period <= kMaxGainPeriod + 1e-12);
       CHECK(d.turn_bandwidth * period <= kMaxGainPeriod + 1e-12);
       CHECK(d.speed_bandwidth >= d.kinematic.invariant.k1);
+      CHECK((std::abs(d.speed_bandwidth - 5 * d.kinematic.invariant.k1) < 1e-12 ||
+             std::abs(d.speed_bandwidth * period - kMaxGainPeriod) < 1e-12));
       CHECK(d.model.mass == heavy.model.mass);
       CHECK(d.max_force == heavy.max_force);
       CHECK(d.kinematic.max_turn_rate == turn);
@@ -365,6 +371,14 @@ TEST_CASE("practical tuner output meets the sufficient conditions and the limits
             tune_practical(KinematicRobotd{heavy.max_speed, turn, period}).invariant.k1);
     }
   }
+  // The default robots are the documented ones: 100 Hz, |v| ≤ 1 m/s, |ω| ≤ 2 rad/s, Table 1's
+  // m and I with |F|, |N| ≤ 20.
+  CHECK(KinematicRobotd{}.control_period == 0.01);
+  CHECK(KinematicRobotd{}.max_speed == 1.0);
+  CHECK(KinematicRobotd{}.max_turn_rate == 2.0);
+  CHECK(DynamicRobotd{}.control_period == 0.01);
+  CHECK(DynamicRobotd{}.model.mass == 10.0);
+  CHECK(DynamicRobotd{}.max_force == 20.0);
   // The documented defaults are the tuner's output for the default robots.
   const PracticalKinematicParamsd k = tune_practical(KinematicRobotd{});
   const PracticalKinematicParamsd kd;
@@ -608,4 +622,27 @@ TEST_CASE("safety guard trips just beyond its bounds and not before", "[practica
   ControlLoop<KinematicControllerd> free_loop;
   free_loop.update(0, Posed(2, 0, 0.5));
   CHECK(free_loop.update(0.01, Posed(600, 0, 50)).status != LoopStatus::kSafetyStop);
+}
+
+TEST_CASE("practical laws called as objects use the gains they were made with", "[practical]") {
+  FlooredInvariantGainsd floored;
+  floored.k1 = 1.3;
+  floored.k2 = 4.1;
+  floored.noise_floor = 0.2;
+  EscapeGainsd escape;
+  escape.rate = 2.5;
+  escape.eta_exit = 1.5;
+  escape.max_heading_change = 1.0;
+  const FlooredInvariantLawd floored_law(floored);
+  const EscapeLawd escape_law(escape);
+  auto gen = test_support::rng(23);
+  std::uniform_real_distribution<double> coordinate(-2, 2);
+  for (int i = 0; i < 50; ++i) {
+    const IntegratorStated x(coordinate(gen), coordinate(gen), coordinate(gen));
+    CHECK(floored_law(x) == FlooredInvariantLawd::evaluate(floored, x));
+    CHECK(escape_law(x) == EscapeLawd::evaluate(escape, x));
+    // ...and not the defaults' (the gains above differ from them in every field).
+    CHECK(floored_law(x) != FlooredInvariantLawd::evaluate(FlooredInvariantGainsd{}, x));
+    CHECK(escape_law(x) != EscapeLawd::evaluate(EscapeGainsd{}, x));
+  }
 }
