@@ -80,7 +80,7 @@ Scalar practical_start_heading(const Pose<Scalar>& pose, const Scalar& eta_bar) 
   const auto turn = Scalar(2 * EIGEN_PI);
   Pose<Scalar> other = pose;
   other[state_index::kTheta] = theta > Scalar(0) ? theta - turn : theta + turn;
-  if (!(abs(other[state_index::kTheta]) <= Scalar(1.5 * EIGEN_PI))) return theta;
+  if (!(abs(other[state_index::kTheta]) <= Scalar(3 * EIGEN_PI / 2))) return theta;
   return abs(singularity_measure(to_integrator(other))) < eta_bar ? other[state_index::kTheta]
                                                                   : theta;
 }
