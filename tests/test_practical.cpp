@@ -333,6 +333,9 @@ TEST_CASE("practical mode holds the goal under seeded measurement noise", "[prac
 }
 
 TEST_CASE("practical tuner output meets the sufficient conditions and the limits", "[practical]") {
+  // README and docs/derivations.md section 10: every rate k of the loop has k T <= 0.5.
+  constexpr double kDocumentedGainPeriod = 0.5;
+  CHECK(kMaxGainPeriod == kDocumentedGainPeriod);  // the public constant states the same bound
   for (const double period : {0.001, 0.01, 0.05, 0.2}) {
     for (const double turn : {0.5, 2.0, 8.0}) {
       KinematicRobotd robot;
@@ -345,9 +348,10 @@ TEST_CASE("practical tuner output meets the sufficient conditions and the limits
       // One of the two bounds binds: the turn rate (k1 = ω_max) or the sampling (the fastest
       // rate uses the whole k T = 0.5).
       CHECK(p.invariant.k1 <= turn);
-      CHECK((p.invariant.k1 == turn || std::abs(p.invariant.k2 * period - kMaxGainPeriod) < 1e-12));
-      CHECK(p.invariant.k2 * period <= kMaxGainPeriod + 1e-12);
-      CHECK(p.singularity.rate * period <= kMaxGainPeriod + 1e-12);
+      CHECK((p.invariant.k1 == turn ||
+             std::abs(p.invariant.k2 * period - kDocumentedGainPeriod) < 1e-12));
+      CHECK(p.invariant.k2 * period <= kDocumentedGainPeriod + 1e-12);
+      CHECK(p.singularity.rate * period <= kDocumentedGainPeriod + 1e-12);
       CHECK(p.singularity.eta_exit < p.eta_bar);
       CHECK(p.max_speed == robot.max_speed);
       CHECK(p.max_turn_rate == robot.max_turn_rate);
@@ -358,11 +362,11 @@ TEST_CASE("practical tuner output meets the sufficient conditions and the limits
       heavy.max_speed = 0.2 * turn;
       heavy.control_period = period;
       const PracticalDynamicParamsd d = tune_practical(heavy);
-      CHECK(d.speed_bandwidth * period <= kMaxGainPeriod + 1e-12);
-      CHECK(d.turn_bandwidth * period <= kMaxGainPeriod + 1e-12);
+      CHECK(d.speed_bandwidth * period <= kDocumentedGainPeriod + 1e-12);
+      CHECK(d.turn_bandwidth * period <= kDocumentedGainPeriod + 1e-12);
       CHECK(d.speed_bandwidth >= d.kinematic.invariant.k1);
       CHECK((std::abs(d.speed_bandwidth - 5 * d.kinematic.invariant.k1) < 1e-12 ||
-             std::abs(d.speed_bandwidth * period - kMaxGainPeriod) < 1e-12));
+             std::abs(d.speed_bandwidth * period - kDocumentedGainPeriod) < 1e-12));
       CHECK(d.model.mass == heavy.model.mass);
       CHECK(d.max_force == heavy.max_force);
       CHECK(d.kinematic.max_turn_rate == turn);
