@@ -128,7 +128,10 @@ void bind_parameters(py::module_& m) {
   def_fields(fig, field<FIG>("k1", &FIG::k1, "k1 [1/s], > 0: decay rate of r"),
              field<FIG>("k2", &FIG::k2, "k2 [1/s], > 0: decay rate of x3 (where r >> r_f)"),
              field<FIG>("noise_floor", &FIG::noise_floor,
-                        "r_f [-], >= 0: the singular term is x3 / (r^2 + r_f^2); 0 is law (6)"));
+                        "r_f [-], >= 0: the singular term is x3 / (r^2 + r_f^2); 0 is law (6)"),
+             field<FIG>("floor_eta", &FIG::floor_eta,
+                        "eta_f [-], > 0: inside the floor r is pushed out towards |x3| / eta_f, "
+                        "so the goal is the only rest point"));
   using EG = EscapeGainsd;
   py::class_<EG> eg(m, "EscapeGains", "Gains of the bounded escape law (the practical mode).");
   def_fields(

@@ -104,7 +104,7 @@ ControlLoopParamsd practical_loop_params() {
 
 }  // namespace
 
-TEST_CASE("floored invariant law is law 6 with no floor and keeps r decaying at k1",
+TEST_CASE("floored invariant law is law 6 with no floor and its derived loop with one",
           "[practical]") {
   auto gen = test_support::rng(11);
   FlooredInvariantGainsd g;
@@ -118,19 +118,30 @@ TEST_CASE("floored invariant law is law 6 with no floor and keeps r decaying at 
     g.noise_floor = 0.4;
     const IntegratorInputd u = FlooredInvariantLawd::evaluate(g, x);
     const double r2 = x[0] * x[0] + x[1] * x[1];
-    // Section 10: ṙ = −k1 r, ẋ3 = −k2 x3 r² / (r² + r_f²).
-    CHECK(r_rate(x, u) == Approx(-g.k1 * std::sqrt(r2)).margin(1e-12));
+    // Section 10: ṙ = −k1 r + k1 w |x3| / η_f, ẋ3 = −k2 x3 r² / (r² + r_f²), w = r_f² / (r² +
+    // r_f²).
+    const double w = 0.16 / (r2 + 0.16);
+    CHECK(r_rate(x, u) ==
+          Approx(-g.k1 * std::sqrt(r2) + g.k1 * w * std::abs(x[2]) / g.floor_eta).margin(1e-12));
     CHECK(x3_rate(x, u) == Approx(-g.k2 * x[2] * r2 / (r2 + 0.16)).margin(1e-12));
   }
   g.noise_floor = 0.4;
-  CHECK(FlooredInvariantLawd::evaluate(g, IntegratorStated(0, 0, 5)).isZero());
+  // On D∞ the push moves off it (there was a rest point here before it): k1 |x3| / η_f along
+  // (1, sgn x3) / √2.
+  const IntegratorInputd off = FlooredInvariantLawd::evaluate(g, IntegratorStated(0, 0, 5));
+  CHECK(off[0] == Approx(g.k1 * 5 / g.floor_eta / std::sqrt(2.0)).epsilon(1e-12));
+  CHECK(off[1] == off[0]);
+  CHECK(FlooredInvariantLawd::evaluate(g, IntegratorStated(0, 0, 0)).isZero());
   // The smallest floor that counts: r_f² = DBL_MIN exactly takes the floored formula, which at
   // r² far below it is not law (6)'s cut-off (zero singular term).
   g.noise_floor = std::ldexp(1.0, -511);
   const IntegratorStated tiny(std::ldexp(1.0, -520), 0, 1);
   const double denominator = tiny[0] * tiny[0] + std::ldexp(1.0, -1022);
   const IntegratorInputd u = FlooredInvariantLawd::evaluate(g, tiny);
-  CHECK(u[1] == -g.k1 * tiny[1] - g.k2 * (tiny[2] * (tiny[0] / denominator)));
+  // r² underflows there, so the push takes the D∞ direction (1, 1) / √2.
+  const double push =
+      g.k1 * (std::ldexp(1.0, -1022) / denominator) * (1 / g.floor_eta) / std::sqrt(2.0);
+  CHECK(u[1] == (-g.k1 * tiny[1] - g.k2 * (tiny[2] * (tiny[0] / denominator))) + push);
   CHECK(u[1] != KinematicInvariantLawd::evaluate({g.k1, g.k2}, tiny)[1]);
 }
 
@@ -336,8 +347,8 @@ TEST_CASE("practical tuner output meets the sufficient conditions and the limits
   // README and docs/derivations.md section 10: every rate k of the loop has k T <= 0.5.
   constexpr double kDocumentedGainPeriod = 0.5;
   CHECK(kMaxGainPeriod == kDocumentedGainPeriod);  // the public constant states the same bound
-  for (const double period : {0.001, 0.01, 0.05, 0.2}) {
-    for (const double turn : {0.5, 2.0, 8.0}) {
+  for (const double period : {0.001, 0.01, 0.05, 0.1}) {
+    for (const double turn : {0.5, 2.0, 6.0}) {
       KinematicRobotd robot;
       robot.max_speed = 0.3 * turn;
       robot.max_turn_rate = turn;
@@ -358,6 +369,7 @@ TEST_CASE("practical tuner output meets the sufficient conditions and the limits
       DynamicRobotd heavy;
       heavy.model.mass = 3 * turn;
       heavy.model.inertia = 7;
+      heavy.max_force = 2.5 * heavy.model.mass;  // F/m = 2.5, N/I = 20/7: within TunerRange
       heavy.max_turn_rate = turn;
       heavy.max_speed = 0.2 * turn;
       heavy.control_period = period;
@@ -403,6 +415,30 @@ TEST_CASE("practical tuner output meets the sufficient conditions and the limits
   CHECK(d.max_torque == dd.max_torque);
   CHECK(d.kinematic.invariant.k1 == dd.kinematic.invariant.k1);
 
+  // Outside TunerRange: refused, naming the field and its value.
+  KinematicRobotd slow;
+  slow.max_speed = 0.05;
+  CHECK_THROWS_WITH(tune_practical(slow), Catch::Contains("KinematicRobot::max_speed = 0.05") &&
+                                              Catch::Contains("0.1..3 m/s"));
+  slow.max_speed = 0.1;  // the range is inclusive
+  CHECK_NOTHROW(tune_practical(slow));
+  slow.max_turn_rate = 6.5;
+  CHECK_THROWS_WITH(tune_practical(slow), Catch::Contains("KinematicRobot::max_turn_rate = 6.5"));
+  slow.max_turn_rate = 6;
+  slow.control_period = 0.2;
+  CHECK_THROWS_WITH(tune_practical(slow), Catch::Contains("KinematicRobot::control_period = 0.2"));
+  DynamicRobotd weak;
+  weak.max_force = 1;  // F/m = 0.1
+  CHECK_THROWS_WITH(tune_practical(weak),
+                    Catch::Contains("DynamicRobot::max_force = 1") && Catch::Contains("m = 10"));
+  weak.max_force = 2;  // F/m = 0.2: inclusive
+  CHECK_NOTHROW(tune_practical(weak));
+  weak.max_torque = 151;  // N/I > 10
+  CHECK_THROWS_WITH(tune_practical(weak),
+                    Catch::Contains("DynamicRobot::max_torque = 151") && Catch::Contains("I = 15"));
+  weak.max_torque = 20;
+  weak.max_speed = 3.5;
+  CHECK_THROWS_WITH(tune_practical(weak), Catch::Contains("DynamicRobot::max_speed = 3.5"));
   // A period so long that the gains 0.5 / (3 T) underflow to 0 is refused, not tuned to 0.
   KinematicRobotd glacial;
   glacial.control_period = 1e308;
@@ -552,7 +588,8 @@ TEST_CASE("settle updates latch the goal only after consecutive updates within t
 
 TEST_CASE("practical dynamic reference can be braked to rest at the goal", "[practical]") {
   // At rest, F = m b v_ref and N = I b w_ref (when not clamped): the reference speeds are at most
-  // sqrt(2 beta a d) and sqrt(2 beta alpha |theta|) (section 10), and those bounds do bind.
+  // sqrt(2 beta a d) while closing the distance and sqrt(2 beta alpha |theta|) while turning back
+  // to the goal's heading (section 10), and those bounds do bind.
   auto gen = test_support::rng(18);
   PracticalDynamicParamsd p;
   p.max_force = 30;  // a = 1.5 m/s² and α = 0.4 rad/s², so no factor in the bounds is 1
@@ -571,10 +608,12 @@ TEST_CASE("practical dynamic reference can be braked to rest at the goal", "[pra
     const double w_ref = w[1] / (p.model.inertia * p.turn_bandwidth);
     const double speed_bound = std::sqrt(2 * a * d),
                  turn_bound = std::sqrt(2 * alpha * std::abs(s[2]));
-    CHECK(std::abs(v_ref) <= speed_bound * (1 + 1e-9));
-    CHECK(std::abs(w_ref) <= turn_bound * (1 + 1e-9));
-    speed_binds += std::abs(v_ref) > 0.999 * speed_bound ? 1 : 0;
-    turn_binds += std::abs(w_ref) > 0.999 * turn_bound ? 1 : 0;
+    const double z2 = s[0] * std::cos(s[2]) + s[1] * std::sin(s[2]);
+    const bool closing = v_ref * z2 < 0, turning_back = w_ref * s[2] < 0;
+    if (closing) CHECK(std::abs(v_ref) <= speed_bound * (1 + 1e-9));
+    if (turning_back) CHECK(std::abs(w_ref) <= turn_bound * (1 + 1e-9));
+    speed_binds += closing && std::abs(v_ref) > 0.999 * speed_bound ? 1 : 0;
+    turn_binds += turning_back && std::abs(w_ref) > 0.999 * turn_bound ? 1 : 0;
   }
   CHECK(speed_binds > 50);
   CHECK(turn_binds > 20);

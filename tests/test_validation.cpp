@@ -174,6 +174,8 @@ std::vector<Field<S>> all_fields() {
       {"FlooredInvariantGains::k1", practical([](PK& p, S v) { p.invariant.k1 = v; })});
   fields.push_back(
       {"FlooredInvariantGains::k2", practical([](PK& p, S v) { p.invariant.k2 = v; })});
+  fields.push_back({"FlooredInvariantGains::floor_eta",
+                    practical([](PK& p, S v) { p.invariant.floor_eta = v; })});
   fields.push_back({"EscapeGains::rate", practical([](PK& p, S v) { p.singularity.rate = v; })});
   fields.push_back(
       {"EscapeGains::eta_exit", practical([](PK& p, S v) { p.singularity.eta_exit = v; })});

@@ -63,6 +63,10 @@ struct GoalTolerance {
 /// @brief Bounds on a run beyond which ControlLoop stops the robot and reports
 /// LoopStatus::kSafetyStop, whatever the controller: a wrong model, a reversed actuator or a
 /// controller driven outside what it was tuned for then ends in a stop, not a drive to infinity.
+/// On a robot with (v, ω) in its state the stop brakes with the controller's stop() and checks
+/// each channel's response: a channel whose speed grows while braked is released (it pushes the
+/// wrong way) or its braking halved (it overshot), so after the trip no channel adds energy for
+/// more than one control period: the robot ends at rest or coasting.
 template <typename Scalar>
 struct SafetyGuard {
   /// Distance to the goal, over max(distance at the start, 1 m) [-], > 0.
@@ -76,6 +80,51 @@ struct SafetyGuard {
     detail::require_positive("SafetyGuard::max_heading_change", max_heading_change);
   }
 };
+
+namespace detail {
+
+// The safety stop's brake on a robot whose state has (v, ω): the controller's stop() command,
+// each channel scaled by a gain that the measured response sets. A channel whose |v| (or |ω|)
+// grew since the last braking update while braked is wrong: if the speed kept its sign the
+// channel pushes the wrong way (reversed wiring, a sign error) and is released (gain 0, the robot
+// coasts on it); if the sign flipped the brake overshot (a model or gain too large) and its gain
+// is halved. So after a trip no channel adds energy for more than one control period.
+template <typename Scalar>
+class SafetyBrake {
+ public:
+  void reset() noexcept {
+    gain_.setOnes();
+    braking_ = false;
+  }
+
+  template <typename State, typename Input>
+  Input apply(const State& measured, Input command) noexcept {
+    if constexpr (State::RowsAtCompileTime == 5) {
+      using std::abs;
+      const Eigen::Matrix<Scalar, 2, 1> speed(measured[state_index::kV],
+                                              measured[state_index::kOmega]);
+      for (int i = 0; i < 2; ++i) {
+        if (braking_ && last_command_[i] != Scalar(0) && abs(speed[i]) > abs(last_speed_[i])) {
+          const bool same_sign = (speed[i] > Scalar(0)) == (last_speed_[i] > Scalar(0));
+          gain_[i] = same_sign ? Scalar(0) : gain_[i] / Scalar(2);
+        }
+        command[i] *= gain_[i];
+        last_command_[i] = command[i];
+      }
+      last_speed_ = speed;
+      braking_ = true;
+    }
+    return command;
+  }
+
+ private:
+  Eigen::Matrix<Scalar, 2, 1> gain_ = Eigen::Matrix<Scalar, 2, 1>::Ones();
+  Eigen::Matrix<Scalar, 2, 1> last_speed_ = Eigen::Matrix<Scalar, 2, 1>::Zero();
+  Eigen::Matrix<Scalar, 2, 1> last_command_ = Eigen::Matrix<Scalar, 2, 1>::Zero();
+  bool braking_ = false;
+};
+
+}  // namespace detail
 
 /// @brief Behaviour of a ControlLoop beyond the controller's own parameters (the η switch's
 /// hysteresis is the controller's: `eta_hysteresis` in its Params).
@@ -163,6 +212,7 @@ class ControlLoop {
     status_ = LoopStatus::kRunning;
     command_.setZero();
     log_.clear();
+    brake_.reset();
   }
 
   /// @brief One control period: the command for the measured state at time @p t [s].
@@ -197,7 +247,7 @@ class ControlLoop {
     }
     if (tripped_) {
       started_ = true;
-      command_ = controller_.stop(relative);
+      command_ = brake_.apply(relative, controller_.stop(relative));
       status_ = LoopStatus::kSafetyStop;
       return {command_, law_, status_};
     }
@@ -268,6 +318,7 @@ class ControlLoop {
   Scalar start_heading_ = Scalar(0);  // for the safety guard
   Scalar start_scale_ = Scalar(1);    // max(start distance, 1 m)
   SwitchLog<Scalar> log_;
+  detail::SafetyBrake<Scalar> brake_;  // the safety stop's brake, checked against the response
 };
 
 UNICYCLE_CONTROL_SCALAR_ALIASES(GoalTolerance);

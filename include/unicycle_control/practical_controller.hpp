@@ -229,16 +229,28 @@ struct PracticalDynamicControllerSpec
     using std::min;
     using std::sqrt;
     // Bounds that can still be braked to zero at the goal with a fraction of |F|/m, |N|/I:
-    // |v| ≤ √(2 a d), |ω| ≤ √(2 α |θ|). The scaling keeps the path (section 10).
+    // |v| ≤ √(2 a d) while v closes the distance d (v z2 < 0), |ω| ≤ √(2 α |θ|) while ω turns
+    // towards the goal's heading (ω θ < 0); the caps alone otherwise, so that leaving the goal's
+    // heading or position (from D∞, say, where θ = 0) is never bounded to zero. The scaling
+    // keeps the path (section 10).
+    const Velocity<Scalar> wanted = detail::velocity_from_integrator_input(z, u);
     const Scalar distance = sqrt(z[1] * z[1] + z[2] * z[2]);
     const Scalar a = params.braking_fraction * params.max_force / params.model.mass;
     const Scalar alpha = params.braking_fraction * params.max_torque / params.model.inertia;
-    const Scalar speed = min(params.kinematic.max_speed, sqrt(Scalar(2) * a * distance));
-    const Scalar turn = min(params.kinematic.max_turn_rate, sqrt(Scalar(2) * alpha * abs(z[0])));
+    const bool closing = wanted[input_index::kLinear] * z[1] < Scalar(0);
+    const bool turning_back = wanted[input_index::kAngular] * z[0] < Scalar(0);
+    const Scalar speed = closing ? min(params.kinematic.max_speed, sqrt(Scalar(2) * a * distance))
+                                 : params.kinematic.max_speed;
+    const Scalar turn =
+        turning_back ? min(params.kinematic.max_turn_rate, sqrt(Scalar(2) * alpha * abs(z[0])))
+                     : params.kinematic.max_turn_rate;
     const auto positive = [](const Scalar& bound) {
       return bound > Scalar(0) ? bound : std::numeric_limits<Scalar>::min();
     };
-    return track(state, detail::practical_velocity(z, u, positive(speed), positive(turn)), params);
+    return track(state,
+                 detail::limit_pair(Eigen::Matrix<Scalar, 2, 1>(wanted), positive(speed),
+                                    positive(turn), LimitMode::kPreserveDirection),
+                 params);
   }
 
   /// @brief Braking to rest: the tracking of (v, ω) = 0.

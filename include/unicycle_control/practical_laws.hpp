@@ -24,30 +24,35 @@ struct FlooredInvariantGains {
   /// η̄ √(r² + r_f²). Measurement noise of that size in (x1, x2) then moves the command little
   /// and no longer looks like D∞. 0 is law (6) and the paper's switch.
   Scalar noise_floor = Scalar(0.1);
+  /// η_f [-], > 0: inside the floor (r ≲ r_f) r is pushed out towards |x3| / η_f, so that x3
+  /// keeps decaying and D∞ is left from every state: the goal is the only rest point
+  /// (docs/derivations.md, section 10). No effect where r_f = 0.
+  Scalar floor_eta = Scalar(1);
 
-  /// @throws InvalidParameter if k1 or k2 is non-finite or not positive, or r_f negative.
+  /// @throws InvalidParameter if k1, k2 or η_f is non-finite or not positive, or r_f negative.
   void validate() const {
     detail::require_positive("FlooredInvariantGains::k1", k1);
     detail::require_positive("FlooredInvariantGains::k2", k2);
     detail::require_non_negative("FlooredInvariantGains::noise_floor", noise_floor);
+    detail::require_positive("FlooredInvariantGains::floor_eta", floor_eta);
   }
 };
 
-/// @brief Law (6) with the singular term x3 / r² replaced by x3 / (r² + r_f²):
-/// u1 = −k1 x1 + k2 q x2, u2 = −k1 x2 − k2 q x1, q = x3 / (r² + r_f²).
+/// @brief Law (6) with the singular term x3 / r² replaced by x3 / (r² + r_f²), and a radial push
+/// inside the floor: u = −k1 x + k2 q (x2, −x1) + k1 w (|x3| / η_f) x̂, with q = x3 / (r² + r_f²),
+/// w = r_f² / (r² + r_f²), x̂ = (x1, x2) / r (on D∞: (1, sgn x3) / √2).
 ///
-/// Closed loop with (4): ṙ = −k1 r exactly as for (6), ẋ3 = −k2 x3 r² / (r² + r_f²): the same
-/// exponential decay where r ≫ r_f, slower inside the floor, where noise dominates anyway.
-/// V = ½|x|² still has V̇ = −k1 r² − k2 x3² r² / (r² + r_f²) ≤ 0.
+/// Closed loop with (4): ṙ = −k1 r + k1 w |x3| / η_f, ẋ3 = −k2 x3 (1 − w). Where r ≫ r_f, w → 0
+/// and this is (6): ṙ = −k1 r, ẋ3 = −k2 x3. |x3| never grows, and strictly falls off D∞; on D∞
+/// with x3 ≠ 0, ṙ = k1 |x3| / η_f > 0: the origin is the only rest point. Without the push the
+/// floor would leave a rest set, r = 0 with |x3| below η̄ r_f: a robot beside the goal at the
+/// goal's heading would never move. The floored η = |x3| / √(r² + r_f²) never grows (section 10).
 template <typename Scalar>
 class FlooredInvariantLaw {
  public:
-  /// @brief The state type.
-  using State = IntegratorState<Scalar>;
-  /// @brief The input (command) type.
-  using Input = IntegratorInput<Scalar>;
-  /// @brief The law's gains.
-  using Gains = FlooredInvariantGains<Scalar>;
+  using State = IntegratorState<Scalar>;        ///< (x1, x2, x3)
+  using Input = IntegratorInput<Scalar>;        ///< (u1, u2)
+  using Gains = FlooredInvariantGains<Scalar>;  ///< k1, k2, r_f, η_f
 
   /// @throws InvalidParameter if @p gains is invalid.
   explicit FlooredInvariantLaw(const Gains& gains = {}) : gains_(detail::validated(gains)) {}
@@ -60,14 +65,29 @@ class FlooredInvariantLaw {
 
   /// @brief The law with @p gains that the caller has validated.
   UNICYCLE_CONTROL_INLINE static Input evaluate(const Gains& gains, const State& x) noexcept {
+    using std::abs;
+    using std::sqrt;
     const Scalar floor2 = gains.noise_floor * gains.noise_floor;
     if (!(floor2 >= std::numeric_limits<Scalar>::min())) {
       return KinematicInvariantLaw<Scalar>::evaluate({gains.k1, gains.k2}, x);
     }
-    const Scalar denominator = x[0] * x[0] + x[1] * x[1] + floor2;
+    const Scalar r2 = x[0] * x[0] + x[1] * x[1];
+    const Scalar denominator = r2 + floor2;
     const Scalar t1 = x[2] * (x[0] / denominator);  // |x_i| / (r² + r_f²) ≤ 1 / (2 r_f)
     const Scalar t2 = x[2] * (x[1] / denominator);
-    return Input(-gains.k1 * x[0] + gains.k2 * t2, -gains.k1 * x[1] - gains.k2 * t1);
+    Input u(-gains.k1 * x[0] + gains.k2 * t2, -gains.k1 * x[1] - gains.k2 * t1);
+    // The push k1 w |x3| / η_f along x̂; w ≤ 1, so it is at most k1 |x3| / η_f.
+    const Scalar push = gains.k1 * (floor2 / denominator) * (abs(x[2]) / gains.floor_eta);
+    if (r2 >= std::numeric_limits<Scalar>::min()) {
+      const Scalar r = sqrt(r2);
+      u[0] += push * (x[0] / r);
+      u[1] += push * (x[1] / r);
+    } else {
+      const Scalar diagonal = push / sqrt(Scalar(2));  // on D∞: x1 x2 takes the sign of x3
+      u[0] += diagonal;
+      u[1] += x[2] < Scalar(0) ? -diagonal : diagonal;
+    }
+    return u;
   }
 
   /// @brief The gains, as validated by the constructor.

@@ -49,6 +49,31 @@ struct DynamicRobot {
   }
 };
 
+/// @brief The range of robots tune_practical() supports, where the practical mode's targets were
+/// measured (README, comparison): |v| 0.1–3 m/s, |ω| 0.3–6 rad/s, F/m and N/I 0.2–10 (m/s²,
+/// rad/s²), control periods 1–100 ms. Outside it the tuner throws InvalidParameter.
+struct TunerRange {
+  static constexpr double kMinSpeed = 0.1, kMaxSpeed = 3;                 ///< |v| bound [m/s]
+  static constexpr double kMinTurnRate = 0.3, kMaxTurnRate = 6;           ///< |ω| bound [rad/s]
+  static constexpr double kMinAcceleration = 0.2, kMaxAcceleration = 10;  ///< F/m, N/I
+  static constexpr double kMinPeriod = 0.001, kMaxPeriod = 0.1;           ///< T [s]
+};
+
+namespace detail {
+
+template <typename Scalar>
+void require_tunable_speeds(const char* speed_field, const Scalar& speed, const char* turn_field,
+                            const Scalar& turn, const char* period_field, const Scalar& period) {
+  require_within(speed_field, speed, Scalar(TunerRange::kMinSpeed), Scalar(TunerRange::kMaxSpeed),
+                 "is outside the tuner's range 0.1..3 m/s");
+  require_within(turn_field, turn, Scalar(TunerRange::kMinTurnRate),
+                 Scalar(TunerRange::kMaxTurnRate), "is outside the tuner's range 0.3..6 rad/s");
+  require_within(period_field, period, Scalar(TunerRange::kMinPeriod),
+                 Scalar(TunerRange::kMaxPeriod), "is outside the tuner's range 0.001..0.1 s");
+}
+
+}  // namespace detail
+
 /// @brief The sampling bound on the gains: k T ≤ kMaxGainPeriod for every rate k of the loop
 /// (k2 of law (6), the escape rate, the tracking bandwidths), so one period changes the state
 /// by at most half its error, with a one-period delay as well.
@@ -59,12 +84,17 @@ inline constexpr double kMaxGainPeriod = 0.5;
 /// k1 = min(ω_max, kMaxGainPeriod / (3 T)): a heading error of 1 rad asks for the full turn
 /// rate; k2 = 3 k1 (> 2 k1: bounded turning, > k1: Prop. 3.2's invariance); escape rate k2;
 /// η̄ = 4, η_e = 2, h = 2 (η̄ trades the escape's detour against the time law (6) needs to bring
-/// |η| down; section 10, "Tuning"); noise floor 0.1; the bounds are the robot's.
-/// @throws InvalidParameter naming the first invalid field of @p robot.
+/// |η| down; section 10, "Tuning"); noise floor 0.1, floor push η_f = 1; the bounds are the
+/// robot's.
+/// @throws InvalidParameter naming the first invalid field of @p robot, or the first outside
+/// TunerRange.
 template <typename Scalar>
 PracticalKinematicParams<Scalar> tune_practical(const KinematicRobot<Scalar>& robot) {
   using std::min;
   robot.validate();
+  detail::require_tunable_speeds("KinematicRobot::max_speed", robot.max_speed,
+                                 "KinematicRobot::max_turn_rate", robot.max_turn_rate,
+                                 "KinematicRobot::control_period", robot.control_period);
   PracticalKinematicParams<Scalar> p;  // η̄, η_e, h, a_max and r_f: the defaults
   const Scalar k1 =
       min(robot.max_turn_rate, Scalar(kMaxGainPeriod) / (Scalar(3) * robot.control_period));
@@ -82,11 +112,27 @@ PracticalKinematicParams<Scalar> tune_practical(const KinematicRobot<Scalar>& ro
 /// The reference is tune_practical() of the kinematic robot with the same speeds and period;
 /// the tracking bandwidths are b = min(5 k1, kMaxGainPeriod / T), five times the reference's
 /// slowest rate; braking at half of |F|/m and |N|/I; the model and bounds are the robot's.
-/// @throws InvalidParameter naming the first invalid field of @p robot.
+/// @throws InvalidParameter naming the first invalid field of @p robot, or the first outside
+/// TunerRange (F/m and N/I are reported as DynamicRobot::max_force and max_torque).
 template <typename Scalar>
 PracticalDynamicParams<Scalar> tune_practical(const DynamicRobot<Scalar>& robot) {
   using std::min;
   robot.validate();
+  detail::require_tunable_speeds("DynamicRobot::max_speed", robot.max_speed,
+                                 "DynamicRobot::max_turn_rate", robot.max_turn_rate,
+                                 "DynamicRobot::control_period", robot.control_period);
+  const auto lo = Scalar(TunerRange::kMinAcceleration), hi = Scalar(TunerRange::kMaxAcceleration);
+  if (!(robot.max_force >= lo * robot.model.mass && robot.max_force <= hi * robot.model.mass)) {
+    throw InvalidParameter("DynamicRobot::max_force", detail::format_value(robot.max_force),
+                           "gives F/m outside the tuner's range 0.2..10 m/s^2 (m = " +
+                               detail::format_value(robot.model.mass) + ")");
+  }
+  if (!(robot.max_torque >= lo * robot.model.inertia &&
+        robot.max_torque <= hi * robot.model.inertia)) {
+    throw InvalidParameter("DynamicRobot::max_torque", detail::format_value(robot.max_torque),
+                           "gives N/I outside the tuner's range 0.2..10 rad/s^2 (I = " +
+                               detail::format_value(robot.model.inertia) + ")");
+  }
   PracticalDynamicParams<Scalar> p;  // β: the default
   KinematicRobot<Scalar> reference;
   reference.max_speed = robot.max_speed;

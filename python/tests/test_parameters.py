@@ -111,7 +111,7 @@ def test_validate_reports_without_constructing():
 
 
 def test_tuner_keeps_every_rate_within_half_a_period():
-    for period in (0.005, 0.01, 0.05, 0.2):
+    for period in (0.005, 0.01, 0.05, 0.1):
         p = uc.tune_practical(uc.KinematicRobot(control_period=period))
         for rate in (p.invariant.k1, p.invariant.k2, p.singularity.rate):
             assert rate * period <= 0.5 + 1e-12

@@ -35,6 +35,15 @@ void require_non_negative(const char* field, const Scalar& value) {
   }
 }
 
+/// @throws InvalidParameter unless @p value is within [lo, hi] (and so finite).
+template <typename Scalar>
+void require_within(const char* field, const Scalar& value, const Scalar& lo, const Scalar& hi,
+                    const char* what) {
+  if (!(value >= lo && value <= hi)) {
+    throw InvalidParameter(field, format_value(value), what);
+  }
+}
+
 /// @brief round(duration / step) as a count, refused when above @p max_count (or not finite):
 /// no float-to-integer conversion out of range, no allocation sized from unchecked input.
 /// @throws InvalidParameter naming @p step_field, its value, the duration and the count.

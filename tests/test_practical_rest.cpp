@@ -1,0 +1,284 @@
+// The practical mode has no rest point but the goal (docs/derivations.md, section 10, "No rest
+// point but the goal"): the floored law (6)'s closed loop against its derived form, a grid of
+// states around D∞ and the goal down to millimetres, lateral offsets from 1 mm to 1 m driven to
+// the goal on robots drawn from the tuner's range, and the safety stop under drive faults.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "test_support.hpp"
+#include "unicycle_control/control_loop.hpp"
+#include "unicycle_control/dynamic_model.hpp"
+#include "unicycle_control/kinematic_model.hpp"
+#include "unicycle_control/practical_controller.hpp"
+#include "unicycle_control/practical_laws.hpp"
+#include "unicycle_control/practical_tuning.hpp"
+#include "unicycle_control/sampled_simulation.hpp"
+
+using namespace unicycle_control;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// Positions and headings from a millimetre (and a tenth of a degree) to a metre (and π).
+std::vector<double> offsets() { return {0.0, 1e-3, -1e-3, 1e-2, -3e-2, 0.1, -0.15, 0.3, -1.0}; }
+std::vector<double> headings() { return {0.0, 2e-3, -0.02, 0.1, -0.5, 1.5, -3.0}; }
+
+ControlLoopParamsd loop_params() {
+  ControlLoopParamsd p;
+  p.stop_at_goal = true;
+  p.settle_updates = 3;
+  return p;
+}
+
+}  // namespace
+
+TEST_CASE("floored law closed loop is the derived one with the push inside the floor",
+          "[practical][rest]") {
+  // Under (4): ṙ = −k1 r + k1 w |x3| / η_f and ẋ3 = −k2 x3 (1 − w), w = r_f² / (r² + r_f²),
+  // computed here from u by ṙ = u·x̂ and ẋ3 = x1 u2 − x2 u1, not by the law's formula.
+  FlooredInvariantGainsd g;
+  g.k1 = 1.3;
+  g.k2 = 4.1;
+  g.noise_floor = 0.07;
+  g.floor_eta = 1.7;
+  auto gen = test_support::rng(41);
+  std::uniform_real_distribution<double> c(-0.5, 0.5);
+  for (int i = 0; i < 500; ++i) {
+    const IntegratorStated x(c(gen), c(gen), c(gen));
+    const IntegratorInputd u = FlooredInvariantLawd::evaluate(g, x);
+    const double r = std::hypot(x[0], x[1]);
+    const double w = g.noise_floor * g.noise_floor / (r * r + g.noise_floor * g.noise_floor);
+    const double r_dot = (x[0] * u[0] + x[1] * u[1]) / r;
+    const double x3_dot = x[0] * u[1] - x[1] * u[0];
+    INFO("x " << x.transpose());
+    CHECK(r_dot == Approx(-g.k1 * r + g.k1 * w * std::abs(x[2]) / g.floor_eta).margin(1e-12));
+    CHECK(x3_dot == Approx(-g.k2 * x[2] * (1 - w)).margin(1e-12));
+    // The floored η², x3² / (r² + r_f²), never grows: its derivative is ≤ 0.
+    const double eta2_dot = (2 * x[2] * x3_dot * (r * r + g.noise_floor * g.noise_floor) -
+                             x[2] * x[2] * 2 * r * r_dot) /
+                            std::pow(r * r + g.noise_floor * g.noise_floor, 2);
+    CHECK(eta2_dot <= 1e-15);
+  }
+  // On D∞ the push leaves it along (1, sgn x3) / √2 at speed k1 |x3| / η_f.
+  const IntegratorInputd on = FlooredInvariantLawd::evaluate(g, IntegratorStated(0, 0, -0.2));
+  CHECK(on[0] == Approx(g.k1 * 0.2 / g.floor_eta / std::sqrt(2.0)).epsilon(1e-12));
+  CHECK(on[1] == Approx(-g.k1 * 0.2 / g.floor_eta / std::sqrt(2.0)).epsilon(1e-12));
+  // With no floor it is law (6) exactly, push and all gone.
+  g.noise_floor = 0;
+  const IntegratorStated x(0.3, -0.2, 0.05);
+  CHECK(FlooredInvariantLawd::evaluate(g, x) == KinematicInvariantLawd::evaluate({g.k1, g.k2}, x));
+}
+
+TEST_CASE("practical controllers command motion at every grid state but the goal",
+          "[practical][rest]") {
+  // A rest point of the kinematic closed loop is a pose where (v, ω) = 0; of the dynamic one a
+  // state at rest where (F, N) = 0. On the grid (D∞ included: x = 0 and θ = 0 with y ≠ 0), with
+  // the default floor, a larger one and none, only the goal itself commands nothing.
+  for (const double floor : {0.0, 0.1, 0.4}) {
+    PracticalKinematicParamsd kp = tune_practical(KinematicRobotd{});
+    kp.invariant.noise_floor = floor;
+    PracticalDynamicParamsd dp = tune_practical(DynamicRobotd{});
+    dp.kinematic.invariant.noise_floor = floor;
+    const PracticalKinematicControllerd k(kp);
+    const PracticalDynamicControllerd d(dp);
+    long states = 0;
+    for (const double x : offsets()) {
+      for (const double y : offsets()) {
+        for (const double th : headings()) {
+          const Posed pose(x, y, th);
+          DynamicStated s = DynamicStated::Zero();
+          s.head<3>() = pose;
+          const bool goal = x == 0 && y == 0 && th == 0;
+          INFO("floor " << floor << " pose " << pose.transpose());
+          for (const Law previous : {Law::kInvariant, Law::kSingularity}) {
+            const Velocityd v = k.compute(pose, previous).input;
+            const Wrenchd f = d.compute(s, previous).input;
+            CHECK(v.allFinite());
+            CHECK(f.allFinite());
+            CHECK((v.norm() > 0) == !goal);
+            CHECK((f.norm() > 0) == !goal);
+          }
+          ++states;
+        }
+      }
+    }
+    CHECK(states == 9 * 9 * 7);
+  }
+}
+
+TEST_CASE("practical mode reaches lateral offsets from 1 mm to 1 m on robots from the range",
+          "[practical][rest]") {
+  // The paper's parking problem: beside the goal at its heading. Robots drawn from the tuner's
+  // documented range (speeds, turn rates, periods); kinematic and dynamic.
+  auto gen = test_support::rng(42);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const auto log_uniform = [&](double lo, double hi) { return lo * std::pow(hi / lo, unit(gen)); };
+  const std::vector<double> lateral = {1e-3, -4e-3, 0.012, -0.05, 0.1, -0.19, 0.25, -0.5, 1.0};
+  for (int robot = 0; robot < 4; ++robot) {
+    KinematicRobotd kr;
+    kr.max_speed = log_uniform(0.2, 2.0);
+    kr.max_turn_rate = log_uniform(0.5, 4.0);
+    kr.control_period = 1.0 / log_uniform(20, 100);
+    DynamicRobotd dr;
+    dr.model.mass = log_uniform(5, 50);
+    dr.model.inertia = log_uniform(1, 15);
+    dr.max_force = dr.model.mass * log_uniform(1.0, 5.0);
+    dr.max_torque = dr.model.inertia * log_uniform(1.0, 5.0);
+    dr.max_speed = kr.max_speed;
+    dr.max_turn_rate = kr.max_turn_rate;
+    dr.control_period = kr.control_period;
+    const KinematicModeld km;
+    const DynamicModeld dm(dr.model);
+    for (const double y : lateral) {
+      INFO("robot " << robot << " |v| " << kr.max_speed << " |w| " << kr.max_turn_rate << " T "
+                    << kr.control_period << " m " << dr.model.mass << " I " << dr.model.inertia
+                    << " y " << y);
+      SampledSimulationOptionsd options;
+      options.control_period = kr.control_period;
+      options.duration = 40 + 2 * kPi / kr.max_turn_rate + 4 * std::abs(y) / kr.max_speed;
+      ControlLoop<PracticalKinematicControllerd> k(tune_practical(kr), loop_params());
+      const Posed end_k = run_sampled(km, k, Posed(0, y, 0), options, detail::PerfectMeasurement{},
+                                      detail::IdealActuator{}, [](const auto&) {});
+      CHECK(k.goal_reached());
+      CHECK(std::hypot(end_k[0], end_k[1]) <= 0.01);
+      CHECK(std::abs(wrap_angle(end_k[2])) <= kPi / 180);
+      DynamicStated start = DynamicStated::Zero();
+      start[1] = y;
+      ControlLoop<PracticalDynamicControllerd> d(tune_practical(dr), loop_params());
+      options.duration += 20;
+      const DynamicStated end_d = run_sampled(dm, d, start, options, detail::PerfectMeasurement{},
+                                              detail::IdealActuator{}, [](const auto&) {});
+      CHECK(d.goal_reached());
+      CHECK(std::hypot(end_d[0], end_d[1]) <= 0.01);
+      CHECK(std::abs(wrap_angle(end_d[2])) <= kPi / 180);
+    }
+  }
+}
+
+namespace {
+
+// A dynamic practical run with the safety guard on, a plant whose force and/or torque channel
+// is reversed, and the controller's m, I a factor off the plant's. Returns whether the guard
+// tripped, and checks after the trip: |v| and |ω| grow by at most one control period of the
+// largest force and torque, and over the last 10 s they do not grow at all.
+struct FaultRun {
+  bool tripped = false;
+  double speed_growth = 0, turn_growth = 0;  // max after the trip, over the value at the trip
+  double late_speed_growth = 0, late_turn_growth = 0;  // over the last 10 s
+  double final_speed = 0, final_turn = 0;
+};
+
+FaultRun fault_run(double force_sign, double torque_sign, double model_factor) {
+  const DynamicModeld plant;                                         // m 10, I 15
+  PracticalDynamicParamsd params = tune_practical(DynamicRobotd{});  // the plant's robot
+  params.model.mass *= model_factor;  // the controller's estimate, a factor off
+  params.model.inertia *= model_factor;
+  ControlLoopParamsd lp = loop_params();
+  lp.safety = SafetyGuardd{};
+  ControlLoop<PracticalDynamicControllerd> loop(params, lp);
+  SampledSimulationOptionsd options;
+  options.duration = 60;
+  const auto actuate = [&](double, const DynamicStated&, const Wrenchd& c) {
+    return Wrenchd(force_sign * c[0], torque_sign * c[1]);
+  };
+  FaultRun f;
+  double v_trip = 0, w_trip = 0, v_late = -1, w_late = -1;
+  DynamicStated start = DynamicStated::Zero();
+  start << 3, -2, 0.4, 0, 0;
+  const DynamicStated end = run_sampled(
+      plant, loop, start, options, detail::PerfectMeasurement{}, actuate, [&](const auto& r) {
+        const double v = std::abs(r.state[3]), w = std::abs(r.state[4]);
+        if (r.status == LoopStatus::kSafetyStop && !f.tripped) {
+          f.tripped = true;
+          v_trip = v;
+          w_trip = w;
+        }
+        if (f.tripped) {
+          f.speed_growth = std::max(f.speed_growth, v - v_trip);
+          f.turn_growth = std::max(f.turn_growth, w - w_trip);
+        }
+        if (r.t >= options.duration - 10) {
+          if (v_late < 0) {
+            v_late = v;
+            w_late = w;
+          }
+          f.late_speed_growth = std::max(f.late_speed_growth, v - v_late);
+          f.late_turn_growth = std::max(f.late_turn_growth, w - w_late);
+        }
+      });
+  f.final_speed = std::abs(end[3]);
+  f.final_turn = std::abs(end[4]);
+  return f;
+}
+
+}  // namespace
+
+TEST_CASE("safety stop never adds energy under reversed channels or a model ten times off",
+          "[practical][rest]") {
+  // One control period (10 ms) of the largest force and torque, |F|/m T and |N|/I T.
+  const double dv = 20.0 / 10 * 0.01, dw = 20.0 / 15 * 0.01;
+  for (const auto& [fs, ts, factor] : std::vector<std::tuple<double, double, double>>{
+           {-1, 1, 1}, {1, -1, 1}, {-1, -1, 1}, {-1, -1, 10}, {-1, 1, 0.1}}) {
+    INFO("force sign " << fs << " torque sign " << ts << " model factor " << factor);
+    const FaultRun f = fault_run(fs, ts, factor);
+    CHECK(f.tripped);
+    CHECK(f.speed_growth <= dv + 1e-9);
+    CHECK(f.turn_growth <= dw + 1e-9);
+    CHECK(f.late_speed_growth <= 1e-12);
+    CHECK(f.late_turn_growth <= 1e-12);
+  }
+  // Wired right, a model ten times off in either direction: the guard may or may not trip; the
+  // run ends at rest either way (at the goal, or braked by the guard).
+  for (const double factor : {10.0, 0.1}) {
+    INFO("model factor " << factor);
+    const FaultRun f = fault_run(1, 1, factor);
+    CHECK(f.late_speed_growth <= 1e-12);
+    CHECK(f.final_speed <= 0.01);
+    CHECK(f.final_turn <= 0.01);
+  }
+}
+
+TEST_CASE("safety brake halves a channel that overshoots and releases one that pushes wrong",
+          "[practical][rest]") {
+  // Hand-driven updates: the guard trips on the heading bound; then the measured response tells
+  // the brake what each channel does.
+  ControlLoopParamsd lp;
+  lp.safety = SafetyGuardd{};
+  lp.safety->max_heading_change = 0.5;
+  PracticalDynamicParamsd p;
+  p.max_force = 1e3;  // no clamping: F = −m b v exactly
+  p.max_torque = 1e3;
+  ControlLoop<PracticalDynamicControllerd> loop(p, lp);
+  const double mb = p.model.mass * p.speed_bandwidth, ib = p.model.inertia * p.turn_bandwidth;
+  DynamicStated s;
+  s << 1, 0, 0, 0.5, 0.4;
+  loop.update(0, s);
+  s[2] = 1.0;  // tripped
+  Wrenchd c = loop.update(0.01, s).command;
+  REQUIRE(loop.safety_stopped());
+  CHECK(c[0] == Approx(-mb * 0.5).epsilon(1e-12));
+  CHECK(c[1] == Approx(-ib * 0.4).epsilon(1e-12));
+  // v grew with its sign (the force channel pushes the wrong way): released. ω overshot to
+  // −0.6: its braking halved.
+  s[3] = 0.7;
+  s[4] = -0.6;
+  c = loop.update(0.02, s).command;
+  CHECK(c[0] == 0);
+  CHECK(c[1] == Approx(ib * 0.6 / 2).epsilon(1e-12));
+  // Shrinking speeds keep the gains; the released channel stays released.
+  s[3] = 0.7;
+  s[4] = -0.3;
+  c = loop.update(0.03, s).command;
+  CHECK(c[0] == 0);
+  CHECK(c[1] == Approx(ib * 0.3 / 2).epsilon(1e-12));
+  // reset() forgets it all.
+  loop.reset();
+  s << 1, 0, 0, 0.5, 0.4;
+  loop.update(0, s);
+  s[2] = 1.0;
+  c = loop.update(0.01, s).command;
+  CHECK(c[0] == Approx(-mb * 0.5).epsilon(1e-12));
+}
