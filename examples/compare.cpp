@@ -38,14 +38,14 @@ constexpr double kHeldHeading = 3 * kPi / 180;
 constexpr double kHeldWindow = 10.0;
 constexpr int kSettleUpdates = 3;  // practical: the goal latches after 3 updates within tolerance
 constexpr double kTrackingGain = 200.0;  // F = 200 (v_ref - v), N = 200 (w_ref - w): Table 1
-const uc::VelocityLimitsd kReferenceLimits{1.0, 2.0, uc::LimitMode::kPreserveDirection};
 
 constexpr const char* kSummaryHeader =
     "robot,controller,samples,reached_pct,t50,t90,max_excursion_ratio,max_turn_rate,"
-    "max_winding_turns,switches_p99,final_error_p90,held_pct";
+    "max_winding_turns,switches_p99,final_error_p90,held_pct,t90_bound,t90_over_bound,"
+    "max_command_ratio";
 constexpr const char* kRunHeader =
     "index,robot,controller,start,x0,y0,theta0,reached,reach_time,excursion_ratio,"
-    "max_turn_rate,winding_turns,switches,final_error,held,cause";
+    "max_turn_rate,winding_turns,switches,final_error,held,cause,t_bound";
 
 struct Options {
   bool dynamic = false;
@@ -54,7 +54,12 @@ struct Options {
   unsigned long seed = 1;
   double rate = 100;
   double duration = 60;
-  double limit_a = 0, limit_b = 0;  // 0: the robot's default limits below
+  double limit_a = 0, limit_b = 0;          // 0: the robot's default limits below
+  double speed_cap = 1, turn_cap = 2;       // dynamic robot: the speeds its controllers keep to
+  double mass = 10, inertia = 15;           // dynamic robot: Table 1
+  std::string starts = "disc";              // the start family
+  double radius_min = -1, radius_max = -1;  // < 0: the family's own
+  bool auto_duration = true;                // per start: max(60 s, 3 t_bound + 20 s)
   double noise_xy = 0, noise_theta_deg = 0;
   long delay = 0;
   double mass_factor = 1, inertia_factor = 1;  // the controller's m and I over the robot's
@@ -73,33 +78,87 @@ struct Outcome {
   long switches = 0;
   double final_error = 0;
   bool held = false;
-  std::string cause;  // empty when reached
+  double command_ratio = 0;  // max |command| / its bound over both channels (<= 1: within)
+  std::string cause;         // empty when reached
 };
+
+// The start families: where users' robots start from (goal at the origin, heading 0).
+//   disc:    uniform over the disc of radius 10 m, any heading (the default);
+//   near:    0.02-0.5 m, uniform over the annulus, any heading;
+//   lateral: beside the goal at its heading, x = 0, theta = 0, |y| uniform in 0.001-1 m (the
+//            paper's parking problem);
+//   far:     20-50 m, uniform over the annulus, any heading;
+//   away:    as disc, facing away from the goal's heading (theta within 45 degrees of pi).
+// --radius replaces the family's distance range (for lateral: the range of |y|).
+std::pair<double, double> radius_range(const Options& o) {
+  std::pair<double, double> range{0.0, kStartRadius};
+  if (o.starts == "near") range = {0.02, 0.5};
+  if (o.starts == "lateral") range = {0.001, 1.0};
+  if (o.starts == "far") range = {20.0, 50.0};
+  if (o.radius_min >= 0) range = {o.radius_min, o.radius_max};
+  return range;
+}
 
 uc::Posed start_pose(const Options& o, long k) {
   std::seed_seq seq{static_cast<unsigned long>(o.seed), static_cast<unsigned long>(k)};
   std::mt19937_64 gen(seq);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  const double radius = kStartRadius * std::sqrt(unit(gen));
+  const auto [r0, r1] = radius_range(o);
+  if (o.starts == "lateral") {
+    const double offset = r0 + (r1 - r0) * unit(gen);
+    return {0.0, unit(gen) < 0.5 ? -offset : offset, 0.0};
+  }
+  // Area-uniform between r0 and r1 (for r0 = 0 and the default radius: the original sampler).
+  const double radius = std::sqrt(r0 * r0 + (r1 * r1 - r0 * r0) * unit(gen));
   const double bearing = 2 * kPi * unit(gen);
-  return {radius * std::cos(bearing), radius * std::sin(bearing),
-          uc::wrap_angle(2 * kPi * unit(gen))};
+  const double heading =
+      o.starts == "away" ? kPi + (unit(gen) - 0.5) * kPi / 2 : 2 * kPi * unit(gen);
+  return {radius * std::cos(bearing), radius * std::sin(bearing), uc::wrap_angle(heading)};
 }
 
-// A kinematic loop (pose -> (v, w)) on the dynamic robot: its (v, w), limited to the kinematic
-// robot's |v| <= 1 m/s and |w| <= 2 rad/s (direction kept), tracked by the library's
-// velocity-tracking feedback, F = 200 (v_ref - v), N = 200 (w_ref - w).
+// Rest to rest over a distance (or angle) d with acceleration a and speed cap v: bang-bang,
+// with a cruise at v where d is long enough; d / v where the acceleration is unbounded.
+double move_time(double d, double a, double v) {
+  if (!(a < std::numeric_limits<double>::infinity())) return d / v;
+  return d <= v * v / a ? 2 * std::sqrt(d / a) : d / v + v / a;
+}
+
+// The rotate-drive-rotate time within the robot's limits, forwards or backwards, whichever is
+// shorter: turn towards the goal, drive straight, turn to the goal's heading (rest to rest on
+// the dynamic robot). A reference time of the simplest manoeuvre, not the optimum: turning while
+// driving beats it from small sideways offsets.
+double time_bound(const Options& o, const uc::Posed& start) {
+  const double inf = std::numeric_limits<double>::infinity();
+  const double v = o.dynamic ? o.speed_cap : o.limit_a, w = o.dynamic ? o.turn_cap : o.limit_b;
+  const double a = o.dynamic ? o.limit_a / o.mass : inf,
+               alpha = o.dynamic ? o.limit_b / o.inertia : inf;
+  const double d = std::hypot(start[0], start[1]);
+  if (d == 0) return move_time(std::abs(start[2]), alpha, w);
+  double best = inf;
+  for (const double reverse : {0.0, kPi}) {
+    const double travel = uc::wrap_angle(std::atan2(-start[1], -start[0]) + reverse);
+    const double t = move_time(std::abs(uc::wrap_angle(travel - start[2])), alpha, w) +
+                     move_time(d, a, v) + move_time(std::abs(uc::wrap_angle(-travel)), alpha, w);
+    best = std::min(best, t);
+  }
+  return best;
+}
+
+// A kinematic loop (pose -> (v, w)) on the dynamic robot: its (v, w), limited to the speeds the
+// dynamic robot keeps to (--speeds, direction kept), tracked by the library's velocity-tracking
+// feedback, F = 200 (v_ref - v), N = 200 (w_ref - w).
 template <typename KinematicLoop>
 class TrackedLoop {
  public:
   using State = uc::DynamicStated;
   using Input = uc::Wrenchd;
   using Output = baselines::LoopOutput<Input>;
-  explicit TrackedLoop(KinematicLoop loop) : loop_(std::move(loop)) {}
+  TrackedLoop(KinematicLoop loop, const uc::VelocityLimitsd& limits)
+      : loop_(std::move(loop)), limits_(limits) {}
   void set_goal(const uc::Posed& goal) { loop_.set_goal(goal); }
   Output update(double t, const State& measured) {
     const auto out = loop_.update(t, uc::Posed(measured.head<3>()));
-    const uc::Velocityd reference = uc::limit(out.command, kReferenceLimits);
+    const uc::Velocityd reference = uc::limit(out.command, limits_);
     return {Input(kTrackingGain * (reference[0] - measured[3]),
                   kTrackingGain * (reference[1] - measured[4])),
             out.law, out.status};
@@ -107,6 +166,7 @@ class TrackedLoop {
 
  private:
   KinematicLoop loop_;
+  uc::VelocityLimitsd limits_;
 };
 
 // (t, x, y, theta) of a run at 10 Hz, for --paths.
@@ -126,7 +186,9 @@ Outcome run_one(const Options& o, const Model& model, Loop& loop, const uc::Pose
   uc::SampledSimulationOptionsd options;
   options.control_period = 1.0 / o.rate;
   options.physics_dt = std::min(kPhysicsDt, options.control_period);
-  options.duration = o.duration;
+  options.duration =
+      o.auto_duration ? std::max(o.duration, 3 * time_bound(o, start) + 20) : o.duration;
+  const double duration = options.duration;
   const uc::GoalTolerance<double> goal;  // 1 cm and 1 degree
   const auto measure = [&](double, const State& s) {
     State m = s;
@@ -138,13 +200,17 @@ Outcome run_one(const Options& o, const Model& model, Loop& loop, const uc::Pose
     return m;
   };
   std::deque<Input> pending(static_cast<std::size_t>(o.delay), Input::Zero());
+  Outcome r;
+  const double bound_a = o.limit_a, bound_b = o.limit_b;
   const auto actuate = [&](double, const State&, const Input& command) {
+    r.command_ratio = std::max(
+        r.command_ratio, std::max(std::abs(command[0]) / bound_a, std::abs(command[1]) / bound_b));
+    if (!command.allFinite()) r.command_ratio = std::numeric_limits<double>::infinity();
     pending.push_back(limit(command));
     Input out = pending.front();
     pending.pop_front();
     return out;
   };
-  Outcome r;
   bool inside = false, first = true, held = true;
   uc::Law last_law = uc::Law::kSingularity;
   const auto observe = [&](const auto& record) {
@@ -169,7 +235,7 @@ Outcome run_one(const Options& o, const Model& model, Loop& loop, const uc::Pose
     if (!first && record.law != last_law) ++r.switches;
     first = false;
     last_law = record.law;
-    if (record.t >= o.duration - kHeldWindow) {
+    if (record.t >= duration - kHeldWindow) {
       held = held && distance <= kHeldPosition && std::abs(uc::wrap_angle(s[2])) <= kHeldHeading;
     }
   };
@@ -238,27 +304,30 @@ Outcome run_controller(const Options& o, const std::string& name, long index,
     loop.set_goal(origin);
     return run_one(o, model, loop, start, index, limit, path);
   }
-  const uc::DynamicModeld model;  // Table 1: m = 10 kg, I = 15 kg m^2
+  const uc::DynamicModeld model(uc::DynamicModelParamsd{o.mass, o.inertia});
   const uc::WrenchLimitsd limits{o.limit_a, o.limit_b, uc::LimitMode::kClamp};
   const auto limit = [&](const uc::Wrenchd& c) { return uc::limit(c, limits); };
+  const uc::VelocityLimitsd speeds{o.speed_cap, o.turn_cap, uc::LimitMode::kPreserveDirection};
   if (name == "paper") {
     uc::DynamicControllerParamsd p;
-    p.model.mass *= o.mass_factor;
-    p.model.inertia *= o.inertia_factor;
+    p.model.mass = o.mass * o.mass_factor;
+    p.model.inertia = o.inertia * o.inertia_factor;
     uc::ControlLoop<uc::DynamicControllerd> loop(p);
     return run_one(o, model, loop, start, index, limit, path);
   }
   if (name == "practical") {
-    uc::DynamicRobotd robot;  // speeds as on the kinematic robot
-    robot.model.mass *= o.mass_factor;
-    robot.model.inertia *= o.inertia_factor;
+    uc::DynamicRobotd robot;  // tuned for the robot; --model-error is the estimate's error
+    robot.model.mass = o.mass;
+    robot.model.inertia = o.inertia;
     robot.max_force = o.limit_a;
     robot.max_torque = o.limit_b;
-    robot.max_speed = kReferenceLimits.max_speed;
-    robot.max_turn_rate = kReferenceLimits.max_turn_rate;
+    robot.max_speed = o.speed_cap;
+    robot.max_turn_rate = o.turn_cap;
     robot.control_period = 1.0 / o.rate;
-    uc::ControlLoop<uc::PracticalDynamicControllerd> loop(uc::tune_practical(robot),
-                                                          practical_loop_params());
+    uc::PracticalDynamicParamsd params = uc::tune_practical(robot);
+    params.model.mass *= o.mass_factor;
+    params.model.inertia *= o.inertia_factor;
+    uc::ControlLoop<uc::PracticalDynamicControllerd> loop(params, practical_loop_params());
     return run_one(o, model, loop, start, index, limit, path);
   }
   if (name == "paper-tracked") {
@@ -266,21 +335,21 @@ Outcome run_controller(const Options& o, const std::string& name, long index,
     return run_one(o, model, loop, start, index, limit, path);
   }
   if (name == "graceful") {
-    baselines::GracefulParams p;  // speeds as on the kinematic robot
-    p.v_linear_max = kReferenceLimits.max_speed;
-    p.v_angular_max = kReferenceLimits.max_turn_rate;
+    baselines::GracefulParams p;  // the speeds the dynamic robot keeps to
+    p.v_linear_max = o.speed_cap;
+    p.v_angular_max = o.turn_cap;
     p.xy_goal_tolerance = 0.01;
     p.yaw_goal_tolerance = kPi / 180;
     baselines::GracefulLoop kinematic(p);
     kinematic.set_goal(origin);
-    TrackedLoop<baselines::GracefulLoop> loop(kinematic);
+    TrackedLoop<baselines::GracefulLoop> loop(kinematic, speeds);
     return run_one(o, model, loop, start, index, limit, path);
   }
   baselines::PolarParams p;  // as on the kinematic robot; its (v, w) tracked, then limited
   p.goal_distance = 0;
   baselines::PolarLoop kinematic(p);
   kinematic.set_goal(origin);
-  TrackedLoop<baselines::PolarLoop> loop(kinematic);
+  TrackedLoop<baselines::PolarLoop> loop(kinematic, speeds);
   return run_one(o, model, loop, start, index, limit, path);
 }
 
@@ -324,7 +393,46 @@ Options parse(int argc, char** argv) {
       ->check(
           cli::number([](double v) { return v >= 1 && v <= 1000; }, "must be within 1..1000 Hz"))
       ->capture_default_str();
-  app.add_option("--duration", o.duration, "simulated time per run [s] > 0")
+  app.add_option_function<double>(
+         "--duration",
+         [&o](double d) {
+           o.duration = d;
+           o.auto_duration = false;
+         },
+         "simulated time per run [s] > 0 (default: max(60, 3 t_bound + 20) for each start)")
+      ->check(cli::positive());
+  app.add_option("--starts", o.starts,
+                 "disc (0-10 m, any heading) | near (0.02-0.5 m) | lateral (x = 0, theta = 0, "
+                 "|y| 0.001-1 m) | far (20-50 m) | away (as disc, facing away from the goal's "
+                 "heading)")
+      ->check(CLI::IsMember({"disc", "near", "lateral", "far", "away"}))
+      ->capture_default_str();
+  app.add_option_function<std::string>(
+         "--radius",
+         [&o](const std::string& text) {
+           const std::vector<double> v = cli::parse_list("--radius", text, 2);
+           if (!(v[0] >= 0) || !(v[1] > v[0]))
+             throw CLI::ValidationError("--radius", "must be 0 <= MIN < MAX, got " + text);
+           o.radius_min = v[0];
+           o.radius_max = v[1];
+         },
+         "the family's distance range from the goal [m] (lateral: of |y|)")
+      ->type_name("MIN,MAX");
+  app.add_option_function<std::string>(
+         "--speeds",
+         [&o](const std::string& text) {
+           const std::vector<double> v = cli::parse_list("--speeds", text, 2);
+           if (!(v[0] > 0) || !(v[1] > 0))
+             throw CLI::ValidationError("--speeds", "must be > 0, got " + text);
+           o.speed_cap = v[0];
+           o.turn_cap = v[1];
+         },
+         "dynamic robot: the |v| [m/s], |w| [rad/s] its controllers keep to (default 1,2)")
+      ->type_name("V,W");
+  app.add_option("--mass", o.mass, "dynamic robot: m [kg] > 0")
+      ->check(cli::positive())
+      ->capture_default_str();
+  app.add_option("--inertia", o.inertia, "dynamic robot: I [kg m^2] > 0")
       ->check(cli::positive())
       ->capture_default_str();
   app.add_option_function<std::string>(
@@ -417,13 +525,16 @@ struct Tally {
   streaming::PrintedQuantiles reach{"%.2f"};  // reach time, +inf if not reached
   streaming::PrintedQuantiles switches{"%.0f"};
   streaming::PrintedQuantiles final_error{"%.3g"};
-  double excursion = 0, turn_rate = 0, winding = 0;
+  streaming::PrintedQuantiles bound{"%.2f"};  // the start's rotate-drive-rotate time
+  double excursion = 0, turn_rate = 0, winding = 0, command_ratio = 0;
   long reached = 0, held = 0;
   // Worst first: not reached, then the largest final error, then the largest excursion; ties in
   // start order (a stable sort of all runs would give the same three).
   std::vector<std::pair<long, Outcome>> worst;
 
-  void add(long start, const Outcome& r) {
+  void add(long start, const Outcome& r, double t_bound) {
+    bound.add(t_bound);
+    command_ratio = std::max(command_ratio, r.command_ratio);
     reach.add(r.reached ? r.reach_time : std::numeric_limits<double>::infinity());
     switches.add(static_cast<double>(r.switches));
     final_error.add(r.final_error);
@@ -466,15 +577,17 @@ int compare(const Options& o) {
       },
       [&](long i, const Outcome& r) {
         const long s = start_of(i / nc), c = i % nc;
-        tallies[static_cast<std::size_t>(c)].add(s, r);
-        if (!csv) return;
         const uc::Posed start = start_pose(o, s);
+        const double t_bound = time_bound(o, start);
+        tallies[static_cast<std::size_t>(c)].add(s, r, t_bound);
+        if (!csv) return;
         char row[512];
-        std::snprintf(
-            row, sizeof row, "%ld,%s,%s,%ld,%.9g,%.9g,%.9g,%d,%.2f,%.6g,%.6g,%.6g,%ld,%.6g,%d,%s",
-            s * nc + c, robot, o.controllers[static_cast<std::size_t>(c)].c_str(), s, start[0],
-            start[1], start[2], r.reached ? 1 : 0, r.reach_time, r.excursion, r.turn_rate,
-            r.winding, r.switches, r.final_error, r.held ? 1 : 0, r.cause.c_str());
+        std::snprintf(row, sizeof row,
+                      "%ld,%s,%s,%ld,%.9g,%.9g,%.9g,%d,%.2f,%.6g,%.6g,%.6g,%ld,%.6g,%d,%s,%.2f",
+                      s * nc + c, robot, o.controllers[static_cast<std::size_t>(c)].c_str(), s,
+                      start[0], start[1], start[2], r.reached ? 1 : 0, r.reach_time, r.excursion,
+                      r.turn_rate, r.winding, r.switches, r.final_error, r.held ? 1 : 0,
+                      r.cause.c_str(), t_bound);
         csv->stream() << row << '\n';
       },
       done);
@@ -483,30 +596,44 @@ int compare(const Options& o) {
   std::ostringstream summary;
   summary << kSummaryHeader << '\n';
   std::printf(
-      "%ld starts (shard %ld/%ld), seed %lu, %s robot, %g Hz, %g s, limits %g,%g, noise "
+      "%ld %s starts (shard %ld/%ld), seed %lu, %s robot, %g Hz, %s s, limits %g,%g, noise "
       "%g m %g deg, delay %ld\n",
-      starts, o.shard, o.shards, o.seed, robot, o.rate, o.duration, o.limit_a, o.limit_b,
-      o.noise_xy, o.noise_theta_deg, o.delay);
-  std::printf("%-14s %8s %7s %7s %9s %9s %8s %9s %10s %7s\n", "controller", "reached", "t50", "t90",
-              "excursion", "turn rate", "winding", "switches", "final p90", "held");
+      starts, o.starts.c_str(), o.shard, o.shards, o.seed, robot, o.rate,
+      o.auto_duration ? "auto" : format_time(o.duration).c_str(), o.limit_a, o.limit_b, o.noise_xy,
+      o.noise_theta_deg, o.delay);
+  if (o.dynamic) {
+    std::printf("m %g kg, I %g kg m^2, speeds kept to %g m/s, %g rad/s\n", o.mass, o.inertia,
+                o.speed_cap, o.turn_cap);
+  }
+  std::printf("%-14s %8s %7s %7s %6s %9s %9s %8s %9s %10s %7s %7s\n", "controller", "reached",
+              "t50", "t90", "/bound", "excursion", "turn rate", "winding", "switches", "final p90",
+              "held", "command");
   for (long c = 0; c < nc; ++c) {
     const Tally& t = tallies[static_cast<std::size_t>(c)];
     const auto n = static_cast<double>(starts);
     const double pct = 100.0 * static_cast<double>(t.reached) / n;
     const std::string t50 = format_time(t.reach.percentile(50));
     const std::string t90 = format_time(t.reach.percentile(90));
+    const double t90_bound = t.bound.percentile(90);
+    const double ratio = t.reach.percentile(90) / t90_bound;
+    char ratio_text[32] = "";
+    if (std::isfinite(ratio)) std::snprintf(ratio_text, sizeof ratio_text, "%.2f", ratio);
     const char* name = o.controllers[static_cast<std::size_t>(c)].c_str();
     char row[512];
-    std::snprintf(row, sizeof row, "%s,%s,%ld,%.1f,%s,%s,%.3f,%.3f,%.3f,%.0f,%.3g,%.1f", robot,
-                  name, starts, pct, t50.c_str(), t90.c_str(), t.excursion, t.turn_rate, t.winding,
-                  t.switches.percentile(99), t.final_error.percentile(90),
-                  100.0 * static_cast<double>(t.held) / n);
+    std::snprintf(row, sizeof row, "%s,%s,%ld,%.1f,%s,%s,%.3f,%.3f,%.3f,%.0f,%.3g,%.1f,%s,%s,%.3f",
+                  robot, name, starts, pct, t50.c_str(), t90.c_str(), t.excursion, t.turn_rate,
+                  t.winding, t.switches.percentile(99), t.final_error.percentile(90),
+                  100.0 * static_cast<double>(t.held) / n, format_time(t90_bound).c_str(),
+                  ratio_text, t.command_ratio);
     summary << row << '\n';
-    std::printf("%-14s %7.1f%% %7s %7s %9.3f %9.3f %8.3f %9.0f %10.3g %6.1f%%\n", name, pct,
-                t50.empty() ? "-" : t50.c_str(), t90.empty() ? "-" : t90.c_str(), t.excursion,
-                t.turn_rate, t.winding, t.switches.percentile(99), t.final_error.percentile(90),
-                100.0 * static_cast<double>(t.held) / n);
+    std::printf("%-14s %7.1f%% %7s %7s %6s %9.3f %9.3f %8.3f %9.0f %10.3g %6.1f%% %7.3f\n", name,
+                pct, t50.empty() ? "-" : t50.c_str(), t90.empty() ? "-" : t90.c_str(),
+                ratio_text[0] == 0 ? "-" : ratio_text, t.excursion, t.turn_rate, t.winding,
+                t.switches.percentile(99), t.final_error.percentile(90),
+                100.0 * static_cast<double>(t.held) / n, t.command_ratio);
   }
+  std::printf("t90_bound (rotate-drive-rotate within the limits): %s s\n",
+              format_time(tallies.empty() ? 0.0 : tallies[0].bound.percentile(90)).c_str());
   if (!o.summary.empty()) {
     streaming::AtomicFile out(o.summary, "--summary");
     out.stream() << summary.str();

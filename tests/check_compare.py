@@ -11,7 +11,8 @@ import subprocess
 import sys
 
 COLUMNS = ("robot,controller,samples,reached_pct,t50,t90,max_excursion_ratio,max_turn_rate,"
-           "max_winding_turns,switches_p99,final_error_p90,held_pct").split(",")
+           "max_winding_turns,switches_p99,final_error_p90,held_pct,t90_bound,t90_over_bound,"
+           "max_command_ratio").split(",")
 failures = []
 
 
@@ -51,6 +52,13 @@ def main():
             reached = float(row["reached_pct"])
             check((row["t90"] == "") == (reached < 90), f"{robot}: t90 vs reached {row}")
             check((row["t50"] == "") == (reached < 50), f"{robot}: t50 vs reached {row}")
+            check(float(row["t90_bound"]) > 0, f"{robot}: t90_bound {row}")
+            if row["t90"]:
+                check(abs(float(row["t90_over_bound"]) * float(row["t90_bound"]) -
+                          float(row["t90"])) <= 0.01 * float(row["t90"]) + 0.01,
+                      f"{robot}: t90_over_bound {row}")
+            if row["controller"] == "practical":
+                check(float(row["max_command_ratio"]) <= 1.0, f"{robot}: practical over limits")
         # --paths: each controller's three worst runs, from t = 0 at 10 Hz.
         traced = {}
         for row in csv.DictReader(open(paths)):
@@ -72,6 +80,35 @@ def main():
         r = run(sweep, "merge", merged, *shards)
         check(r.returncode == 0, f"{robot}: merge exit {r.returncode}: {r.stderr}")
         check(open(merged, "rb").read() == open(runs, "rb").read(), f"{robot}: merged != whole")
+    # Start families: lateral starts are beside the goal at its heading, within --radius; near
+    # and far starts lie in their annuli; away starts face away from the goal's heading. The
+    # per-run t_bound is the rotate-drive-rotate time computed here from the start alone.
+    import math
+    for family, lo, hi in (("lateral", 0.001, 1.0), ("near", 0.02, 0.5), ("far", 20, 50),
+                           ("away", 0, 10), ("lateral", 0.2, 0.3)):
+        runs = path(f"{family}-{hi}.csv")
+        extra = ["--radius", f"{lo},{hi}"] if (family, hi) == ("lateral", 0.3) else []
+        r = run(compare, "--starts", family, "--samples", "20", "--duration", "5",
+                "--controllers", "graceful", "--threads", "2", "--progress", "off", "--csv", runs,
+                *extra)
+        check(r.returncode == 0, f"{family}: exit {r.returncode}: {r.stderr}")
+        for row in csv.DictReader(open(runs)):
+            x, y, th = float(row["x0"]), float(row["y0"]), float(row["theta0"])
+            d = math.hypot(x, y)
+            if family == "lateral":
+                check(x == 0 and th == 0 and lo <= abs(y) <= hi, f"{family}: start {row}")
+            else:
+                check(lo <= d <= hi, f"{family}: distance {d}")
+            if family == "away":
+                check(abs(th) >= 0.75 * math.pi - 1e-9, f"away: heading {th}")
+            best = math.inf
+            for rev in (0, math.pi):
+                travel = math.atan2(-y, -x) + rev
+                wrap = lambda a: math.atan2(math.sin(a), math.cos(a))
+                best = min(best, (abs(wrap(travel - th)) + abs(wrap(-travel))) / 2 + d / 1)
+            if d == 0:
+                best = abs(th) / 2
+            check(abs(float(row["t_bound"]) - best) <= 0.006, f"{family}: t_bound {row} vs {best}")
     # Noise and delay reach the runs: the same starts give other outcomes, and a seeded run
     # repeats exactly.
     plain, noisy, again = path("plain.csv"), path("noisy.csv"), path("noisy2.csv")
@@ -90,6 +127,9 @@ def main():
                        (["--duration", "-1"], "--duration"), (["--limits", "1,0"], "--limits"),
                        (["--limits", "1"], "--limits"), (["--noise", "-0.1,1"], "--noise"),
                        (["--shard", "3/3"], "--shard"), (["--shard", "x"], "--shard"),
+                       (["--starts", "ring"], "--starts"), (["--radius", "2,1"], "--radius"),
+                       (["--speeds", "0,1"], "--speeds"), (["--mass", "-1"], "--mass"),
+                       (["--inertia", "0"], "--inertia"),
                        (["--bogus", "1"], "--bogus")):
         if os.path.exists(out):
             os.remove(out)
