@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <limits>
 
+#include "controller_list.hpp"
 #include "unicycle_control/unicycle_control.hpp"
 
 // glibc's own allocator entry points, which the replacements below forward to.
@@ -97,6 +98,41 @@ TEMPLATE_TEST_CASE("control loop update allocates nothing", "[allocation]", floa
   CHECK(count == 0);
   CHECK(std::isfinite(checksum));
   CHECK(loop.switch_count() >= 1);  // the loop really ran through the parking manoeuvre
+}
+
+TEMPLATE_TEST_CASE("every controller's compute and loop update allocate nothing", "[allocation]",
+                   float, double) {
+  // Every controller of the contract list (tests/controller_list.hpp), over states that take
+  // both laws, the singular set and a safety stop.
+  using S = TestType;
+  int covered = 0;
+  contract::for_each_controller<S>([&](auto entry) {
+    using C = typename decltype(entry)::Controller;
+    const C controller;
+    ControlLoopParams<S> lp;
+    lp.stop_at_goal = true;
+    lp.safety = SafetyGuard<S>{};
+    ControlLoop<C> loop(typename C::Params{}, lp);
+    S checksum = S(0);
+    const long count = allocations_during([&] {
+      for (int k = 0; k < 20000; ++k) {
+        DynamicState<S> s;
+        const S a = S(k % 200) * S(0.05) - S(5);
+        s << a, S(k % 7) - S(3), S(k % 13) * S(0.5) - S(3), S(k % 5) * S(0.1), S(0);
+        if (k % 50 == 0) s.template head<3>().setZero();  // the goal and D∞
+        if (k % 50 == 1) s << S(0), S(0.3), S(0), S(0), S(0);
+        const auto state = contract::state_for<C>(s);
+        checksum += controller(state).sum() + controller.stop(state).sum();
+        checksum += loop.update(S(k) * S(0.01), state).command.sum();
+        if (k % 1000 == 999) loop.reset();
+      }
+    });
+    INFO(entry.name);
+    CHECK(count == 0);
+    CHECK(std::isfinite(checksum));
+    ++covered;
+  });
+  CHECK(covered == contract::kControllerCount);
 }
 
 TEMPLATE_TEST_CASE("control and RK4 step paths allocate nothing", "[allocation]", float, double) {

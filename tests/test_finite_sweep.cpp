@@ -1,4 +1,5 @@
-// Finite in, finite out: a seeded sweep of well over 10^6 states per law and per controller, a
+// Finite in, finite out: a seeded sweep of well over 10^6 states per law and per controller (every
+// controller of tests/controller_list.hpp, and its control loop), a
 // third of them on or near x1 = x2 = 0 (exact zeros, -0.0, subnormals, 1e-300), magnitudes up to
 // 1e6 and headings up to +-100 pi, in float and double. Every output must be finite and no
 // FE_INVALID, FE_DIVBYZERO or FE_OVERFLOW may be raised. Its own executable: it reads the
@@ -14,6 +15,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "controller_list.hpp"
 #include "unicycle_control/unicycle_control.hpp"
 
 using namespace unicycle_control;
@@ -149,13 +151,11 @@ TEMPLATE_TEST_CASE("laws are finite for a million states each", "[finite]", floa
   }));
 }
 
-TEMPLATE_TEST_CASE("switched controllers and loops are finite for a million states each",
-                   "[finite]", float, double) {
+TEMPLATE_TEST_CASE("every controller and its loop are finite for a million states each", "[finite]",
+                   float, double) {
+  // Every controller of the contract list (tests/controller_list.hpp), as compute() and as a
+  // ControlLoop's update().
   using S = TestType;
-  const KinematicController<S> kinematic;
-  const DynamicController<S> dynamic;
-  const TrackedKinematicController<S> tracked;
-  ControlLoop<DynamicController<S>> loop;
   Sampler<S> s(kSeed + 1);
   // Poses on the singular set: theta ~ 0 and z2 = x cos(theta) + y sin(theta) ~ 0, i.e. x ~ 0.
   const auto pose = [&](Tally& t) {
@@ -170,15 +170,21 @@ TEMPLATE_TEST_CASE("switched controllers and loops are finite for a million stat
     return x;
   };
   const std::string type = std::string(" [") + type_name<S>() + "]";
-  require_clean(sweep("kinematic controller" + type,
-                      [&](Tally& t) { t.non_finite += !finite(kinematic(pose(t))); }));
-  require_clean(sweep("dynamic controller" + type,
-                      [&](Tally& t) { t.non_finite += !finite(dynamic(state(t))); }));
-  require_clean(sweep("tracked kinematic controller" + type,
-                      [&](Tally& t) { t.non_finite += !finite(tracked(state(t))); }));
-  long k = 0;
-  require_clean(sweep("dynamic control loop" + type, [&](Tally& t) {
-    if (k % 100 == 0) loop.reset();  // exercise both the first-call and the running path
-    t.non_finite += !finite(loop.update(S(k++) * S(0.01), state(t)).command);
-  }));
+  int covered = 0;
+  contract::for_each_controller<S>([&](auto entry) {
+    using C = typename decltype(entry)::Controller;
+    const C controller;
+    require_clean(sweep(std::string(entry.name) + " controller" + type, [&](Tally& t) {
+      t.non_finite += !finite(controller(contract::state_for<C>(state(t))));
+    }));
+    ControlLoop<C> loop;
+    long k = 0;
+    require_clean(sweep(std::string(entry.name) + " control loop" + type, [&](Tally& t) {
+      if (k % 100 == 0) loop.reset();  // exercise both the first-call and the running path
+      t.non_finite +=
+          !finite(loop.update(S(k++) * S(0.01), contract::state_for<C>(state(t))).command);
+    }));
+    ++covered;
+  });
+  CHECK(covered == contract::kControllerCount);
 }

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "controller_list.hpp"
 #include "unicycle_control/unicycle_control.hpp"
 
 using namespace unicycle_control;
@@ -40,38 +41,46 @@ rc::Gen<DynamicStated> dynamic_state() {
 }  // namespace
 
 TEST_CASE("property controllers return finite commands", "[property]") {
-  const DynamicControllerd dynamic;
-  const TrackedKinematicControllerd tracked;
-  const KinematicControllerd kinematic;
-  rc::prop(
-      "finite state gives finite (F, N) and (v, omega)",
-      [&] {
-        const DynamicStated s = *dynamic_state();
-        RC_ASSERT(dynamic(s).allFinite());
-        RC_ASSERT(tracked(s).allFinite());
-        RC_ASSERT(kinematic(Posed(s.head<3>())).allFinite());
-      },
-      /*verbose=*/true);
+  // Every controller of the contract list (tests/controller_list.hpp).
+  int covered = 0;
+  contract::for_each_controller<double>([&](auto entry) {
+    using C = typename decltype(entry)::Controller;
+    const C controller;
+    rc::prop(
+        std::string(entry.name) + ": finite state gives a finite command",
+        [&] {
+          const DynamicStated s = *dynamic_state();
+          RC_ASSERT(controller(contract::state_for<C>(s)).allFinite());
+          RC_ASSERT(controller.stop(contract::state_for<C>(s)).allFinite());
+        },
+        /*verbose=*/true);
+    ++covered;
+  });
+  CHECK(covered == contract::kControllerCount);
 }
 
-TEST_CASE("property heading plus 2 pi k gives the same command", "[property]") {
-  rc::prop(
-      "the control loop's first command ignores whole turns",
-      [] {
-        const DynamicStated s = *dynamic_state();
-        const int k = *rc::gen::inRange(-20, 21);
-        const Posed goal(*in_range(-5, 5), *in_range(-5, 5), *in_range(-kPi, kPi));
-        ControlLoop<DynamicControllerd> a, b;
-        a.set_goal(goal);
-        b.set_goal(goal);
-        DynamicStated turned = s;
-        turned[state_index::kTheta] += 2 * kPi * k;
-        const Wrenchd wa = a.update(0.0, s).command, wb = b.update(0.0, turned).command;
-        // Rounding of theta + 2 pi k is about |theta + 2 pi k| ulp; the commands agree to that.
-        const double tol = 1e-9 * (1 + std::abs(turned[state_index::kTheta])) * (1 + wa.norm());
-        RC_ASSERT((wa - wb).norm() <= tol);
-      },
-      /*verbose=*/true);
+TEST_CASE("property the control loop's first command ignores whole turns for every controller",
+          "[property]") {
+  contract::for_each_controller<double>([&](auto entry) {
+    using C = typename decltype(entry)::Controller;
+    rc::prop(
+        std::string(entry.name) + ": theta and theta + 2 pi k give the same first command",
+        [] {
+          const DynamicStated s = *dynamic_state();
+          const int k = *rc::gen::inRange(-20, 21);
+          const Posed goal(*in_range(-5, 5), *in_range(-5, 5), *in_range(-kPi, kPi));
+          ControlLoop<C> a, b;
+          a.set_goal(goal);
+          b.set_goal(goal);
+          DynamicStated turned = s;
+          turned[state_index::kTheta] += 2 * kPi * k;
+          const auto wa = a.update(0.0, contract::state_for<C>(s)).command;
+          const auto wb = b.update(0.0, contract::state_for<C>(turned)).command;
+          const double tol = 1e-9 * (1 + std::abs(turned[state_index::kTheta])) * (1 + wa.norm());
+          RC_ASSERT((wa - wb).norm() <= tol);
+        },
+        /*verbose=*/true);
+  });
 }
 
 TEST_CASE("property limits are respected and keep the direction when asked", "[property]") {

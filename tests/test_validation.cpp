@@ -312,10 +312,15 @@ TEMPLATE_TEST_CASE("every parameter rejects non-finite zero and negative values"
         "PracticalDynamicParams::braking_fraction",  // ≤ 1
         "KinematicRobot::control_period",            // the tuner's gains 0.5 / (3 T) > 0
         "DynamicRobot::control_period"};
-    if (below_another.count(field.name) == 0) {
+    // The robots' fields go through tune_practical(), which takes only TunerRange (tested with
+    // the practical mode); the model's inertia is set through it here too.
+    const bool tuned = field.name.rfind("KinematicRobot::", 0) == 0 ||
+                       field.name.rfind("DynamicRobot::", 0) == 0 ||
+                       field.name == "DynamicModelParams::inertia";
+    if (below_another.count(field.name) == 0 && !tuned) {
       CHECK_NOTHROW(field.construct_with(std::numeric_limits<S>::denorm_min()));
     }
-    if (above_another.count(field.name) == 0) {
+    if (above_another.count(field.name) == 0 && !tuned) {
       CHECK_NOTHROW(field.construct_with(std::numeric_limits<S>::max()));
     }
   }

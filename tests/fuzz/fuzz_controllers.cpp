@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <cstring>
 
+#include "../controller_list.hpp"
 #include "unicycle_control/unicycle_control.hpp"
 
 namespace uc = unicycle_control;
@@ -96,6 +97,23 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const uc::DifferentialDrived drive;
   require_finite(drive.achievable_wrench(command));
   require_finite(drive.achievable_velocity(uc::Velocityd(command.raw())));
+
+  // Every controller of the contract list (tests/controller_list.hpp): compute, stop and a
+  // control loop with the safety guard, on the fuzzed state.
+  uc::DynamicStated other;
+  for (int i = 0; i < 5; ++i) other[i] = raw[i];
+  contract::for_each_controller<double>([&](auto entry) {
+    using C = typename decltype(entry)::Controller;
+    const C controller;
+    const auto s = contract::state_for<C>(state);
+    require_finite(controller(s));
+    require_finite(controller.stop(s));
+    uc::ControlLoopParamsd lp;
+    lp.safety = uc::SafetyGuardd{};
+    uc::ControlLoop<C> any(typename C::Params{}, lp);
+    require_finite(any.update(0.0, s).command);
+    require_finite(any.update(0.01, contract::state_for<C>(other)).command);
+  });
 
   // The control loop over a few fuzzed measurements, towards a fuzzed goal.
   uc::ControlLoop<uc::DynamicControllerd> loop(dyn);
