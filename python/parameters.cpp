@@ -138,7 +138,10 @@ void bind_parameters(py::module_& m) {
       eg, field<EG>("rate", &EG::rate, "k_e [1/s], > 0: rate of approach to the exit point"),
       field<EG>("eta_exit", &EG::eta_exit, "eta_e [-], > 0, < eta_bar: |eta| at the exit point"),
       field<EG>("max_heading_change", &EG::max_heading_change,
-                "a_max [rad], > 0: the most the exit point turns the robot"));
+                "a_max [rad], > 0: the most the exit point turns the robot"),
+      field<EG>("turn_length", &EG::turn_length,
+                "L [m], >= 0: turn on the spot to the line through the goal first where that "
+                "costs less than the exit (a metre costs 1/L rad); 0: never"));
   using PKP = PracticalKinematicParamsd;
   py::class_<PKP> pkp(m, "PracticalKinematicParams",
                       "The practical kinematic controller (defaults: tune_practical() for |v| <= 1 "

@@ -148,6 +148,7 @@ TEST_CASE("floored invariant law is law 6 with no floor and its derived loop wit
 TEST_CASE("escape law grows r and never grows the magnitude of x3", "[practical]") {
   auto gen = test_support::rng(12);
   EscapeGainsd g;
+  g.turn_length = 0;  // the plain escape (turning first: tests/test_practical_rest.cpp)
   int turned = 0;
   for (int i = 0; i < 2000; ++i) {
     auto x = test_support::uniform<IntegratorStated>(gen, -2, 2);
@@ -210,7 +211,8 @@ TEST_CASE("escape law leaves D eta bar at a bounded radius", "[practical]") {
   // Integrated in x-space (Euler, 1 ms): |eta| falls strictly and crosses eta_bar at
   // r <= |x3(0)| / eta_bar, with |x3| never above its start.
   auto gen = test_support::rng(13);
-  const EscapeGainsd g;
+  EscapeGainsd g;
+  g.turn_length = 0;  // the plain escape (turning first: tests/test_practical_rest.cpp)
   const double eta_bar = 4;
   for (int i = 0; i < 100; ++i) {
     auto x = test_support::uniform<IntegratorStated>(gen, -1, 1);

@@ -282,3 +282,91 @@ TEST_CASE("safety brake halves a channel that overshoots and releases one that p
   c = loop.update(0.01, s).command;
   CHECK(c[0] == Approx(-mb * 0.5).epsilon(1e-12));
 }
+
+TEST_CASE("escape turns on the spot to the line through the goal when that is cheaper",
+          "[practical][rest]") {
+  // A far start facing across the goal (the goal 47 m to its right): the exit point of the plain
+  // escape is 50 m from the goal (r must grow to |x3| / η_e), so the robot turns first, v = 0.
+  PracticalKinematicParamsd p = tune_practical(KinematicRobotd{});
+  const PracticalKinematicControllerd k(p);
+  const Posed far(46.7, 6.2, -1.49);
+  const auto out = k.compute(far);
+  REQUIRE(out.law == Law::kSingularity);
+  CHECK(std::abs(out.input[0]) <= 1e-12);
+  CHECK(out.input[1] != 0);
+  // The two lines: facing the goal (bearing atan2(−6.2, −46.7)) or facing away; only the one
+  // facing away has |x1| d / r < η_e there (x1 = 0.13), so the turn is positive, to it.
+  const double away = std::atan2(-6.2, -46.7) + kPi;
+  CHECK(EscapeLawd::turn_to_line(p.singularity, to_integrator(far)) ==
+        Approx(wrap_angle(away - (-1.49))).epsilon(1e-12));
+  CHECK(out.input[1] > 0);
+  // Closed loop: the position does not move until law (6) takes over, and the run reaches.
+  ControlLoop<PracticalKinematicControllerd> loop(p, loop_params());
+  SampledSimulationOptionsd options;
+  options.duration = 120;
+  double moved_while_turning = 0;
+  bool turning = true;
+  const Posed end = run_sampled(
+      KinematicModeld{}, loop, far, options, detail::PerfectMeasurement{}, detail::IdealActuator{},
+      [&](const auto& r) {
+        turning = turning && r.law == Law::kSingularity;
+        if (turning) {
+          moved_while_turning =
+              std::max(moved_while_turning, std::hypot(r.state[0] - far[0], r.state[1] - far[1]));
+        }
+      });
+  CHECK(moved_while_turning <= 1e-9);
+  CHECK(loop.goal_reached());
+  CHECK(loop.switch_count() == 1);
+  CHECK(std::hypot(end[0], end[1]) <= 0.01);
+  // turn_length = 0 is the plain escape law; a negative one is refused, naming the field.
+  p.singularity.turn_length = 0;
+  const IntegratorStated x = to_integrator(far);
+  const IntegratorInputd plain = EscapeLawd::evaluate(p.singularity, x);
+  // The plain escape: ṙ = k_e (ρ − r), ρ = |x3| / η_e (section 10), from u by ṙ = u·x̂.
+  const double r = std::hypot(x[0], x[1]);
+  CHECK((x[0] * plain[0] + x[1] * plain[1]) / r ==
+        Approx(p.singularity.rate * (std::abs(x[2]) / p.singularity.eta_exit - r)).epsilon(1e-9));
+  CHECK(std::abs(plain[1] + (x[0] * x[1] - x[2]) / 2 * plain[0]) > 1);  // it drives: v ≠ 0
+  p.singularity.turn_length = -0.5;
+  CHECK_THROWS_WITH(PracticalKinematicControllerd(p),
+                    Catch::Contains("EscapeGains::turn_length = -0.5"));
+  // The tuner's L is the robot's v_max / ω_max.
+  KinematicRobotd slow;
+  slow.max_speed = 0.22;
+  slow.max_turn_rate = 2.84;
+  CHECK(tune_practical(slow).singularity.turn_length == 0.22 / 2.84);
+}
+
+TEST_CASE("practical mode reaches far starts on seeded robots from the range",
+          "[practical][rest]") {
+  // 20-50 m, any heading: reached, within 1 turn of winding and an excursion of at most 1.15
+  // (the comparison's target is 1.10; docs/comparison-grid.md has the measured 1.10-1.11).
+  auto gen = test_support::rng(43);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int i = 0; i < 12; ++i) {
+    KinematicRobotd kr;
+    kr.max_speed = 0.5 + 1.5 * unit(gen);
+    kr.max_turn_rate = 0.5 + 3.5 * unit(gen);
+    kr.control_period = i % 2 == 0 ? 0.01 : 0.05;
+    const double d = std::sqrt(400 + 2100 * unit(gen)), b = 2 * kPi * unit(gen);
+    const Posed start(d * std::cos(b), d * std::sin(b), wrap_angle(2 * kPi * unit(gen)));
+    INFO("robot |v| " << kr.max_speed << " |w| " << kr.max_turn_rate << " start "
+                      << start.transpose());
+    ControlLoop<PracticalKinematicControllerd> loop(tune_practical(kr), loop_params());
+    SampledSimulationOptionsd options;
+    options.control_period = kr.control_period;
+    options.duration = 3 * (d / kr.max_speed + 2 * kPi / kr.max_turn_rate) + 20;
+    double excursion = 0, winding = 0;
+    const Posed end =
+        run_sampled(KinematicModeld{}, loop, start, options, detail::PerfectMeasurement{},
+                    detail::IdealActuator{}, [&](const auto& r) {
+                      excursion = std::max(excursion, std::hypot(r.state[0], r.state[1]) / d);
+                      winding = std::max(winding, std::abs(r.state[2] - start[2]) / (2 * kPi));
+                    });
+    CHECK(loop.goal_reached());
+    CHECK(std::hypot(end[0], end[1]) <= 0.01);
+    CHECK(excursion <= 1.15);
+    CHECK(winding <= 1.0);
+  }
+}

@@ -10,6 +10,7 @@
 #include "unicycle_control/detail/aliases.hpp"
 #include "unicycle_control/detail/inline.hpp"
 #include "unicycle_control/detail/validation.hpp"
+#include "unicycle_control/goal_frame.hpp"
 #include "unicycle_control/kinematic_laws.hpp"
 #include "unicycle_control/state.hpp"
 
@@ -120,12 +121,19 @@ struct EscapeGains {
   /// a_max [rad], > 0: the most the exit point turns the robot (|x1| there); the rest of the
   /// distance from D∞ is put in x2, so far-away lateral starts do not wind.
   Scalar max_heading_change = Scalar(EIGEN_PI / 2);
+  /// L [m], ≥ 0: turn on the spot first where that is cheaper. If a heading along the line
+  /// through the goal (facing it or facing away) is in the invariant region (|η| < η_e there)
+  /// and turning to it takes less than reaching the exit point (with a metre costing 1/L
+  /// radians), the robot turns to it with v = 0 (section 10, "Turning first"). The tuner takes
+  /// L = v_max / ω_max. 0: never.
+  Scalar turn_length = Scalar(0.5);
 
-  /// @throws InvalidParameter if a field is non-finite or not positive.
+  /// @throws InvalidParameter if a field is non-finite or not positive (turn_length: negative).
   void validate() const {
     detail::require_positive("EscapeGains::rate", rate);
     detail::require_positive("EscapeGains::eta_exit", eta_exit);
     detail::require_positive("EscapeGains::max_heading_change", max_heading_change);
+    detail::require_non_negative("EscapeGains::turn_length", turn_length);
   }
 };
 
@@ -180,12 +188,59 @@ class EscapeLaw {
     return {sigma * a, sigma * p2};
   }
 
+  /// @brief The heading change Δ that turns the robot on the spot to a heading along the line
+  /// through the goal with |η| < η_e there, the smaller of the two (facing the goal or facing
+  /// away); 0 when neither qualifies or the robot is at the goal's position.
+  UNICYCLE_CONTROL_INLINE static Scalar turn_to_line(const Gains& gains, const State& x) noexcept {
+    using std::abs;
+    using std::atan2;
+    using std::cos;
+    using std::sin;
+    using std::sqrt;
+    // The pose of x (θ as the law sees it): z3 = (x1 x2 − x3) / 2, (x, y) from (z2, z3).
+    const Scalar theta = x[0];
+    const Scalar z3 = (x[0] * x[1] - x[2]) / Scalar(2);
+    const Scalar c = cos(theta), s = sin(theta);
+    const Scalar px = x[1] * c + z3 * s, py = x[1] * s - z3 * c;
+    const Scalar d = sqrt(px * px + py * py);
+    if (!(d > Scalar(0)) || !(d < std::numeric_limits<Scalar>::infinity())) return Scalar(0);
+    const Scalar toward = atan2(-py, -px);
+    Scalar best = Scalar(0);
+    for (const Scalar line : {toward, toward + Scalar(EIGEN_PI)}) {
+      const Scalar delta = wrap_angle(Scalar(line - theta));
+      const Scalar x1 = theta + delta;  // there z3 = 0, x2 = ±d, x3 = x1 x2: |η| = |x1| d / r
+      const Scalar eta = abs(x1) * d / sqrt(x1 * x1 + d * d);
+      if (eta < gains.eta_exit && (best == Scalar(0) || abs(delta) < abs(best))) best = delta;
+    }
+    return best;
+  }
+
   /// @brief The law with @p gains that the caller has validated.
   UNICYCLE_CONTROL_INLINE static Input evaluate(const Gains& gains, const State& x) noexcept {
     using std::abs;
+    using std::cos;
+    using std::hypot;
     using std::min;
+    using std::sin;
     using std::sqrt;
     const Eigen::Matrix<Scalar, 2, 1> p = exit_point(gains, x);
+    if (gains.turn_length > Scalar(0)) {
+      const Scalar delta = turn_to_line(gains, x);
+      if (delta != Scalar(0)) {
+        // The exit point's pose: θ = p1, z3 = (p1 p2 − x3) / 2 (x3 kept), and the distance to it.
+        const Scalar z3 = (x[0] * x[1] - x[2]) / Scalar(2);
+        const Scalar z3_exit = (p[0] * p[1] - x[2]) / Scalar(2);
+        const Scalar dx =
+            (p[1] * cos(p[0]) + z3_exit * sin(p[0])) - (x[1] * cos(x[0]) + z3 * sin(x[0]));
+        const Scalar dy =
+            (p[1] * sin(p[0]) - z3_exit * cos(p[0])) - (x[1] * sin(x[0]) - z3 * cos(x[0]));
+        if (abs(delta) * gains.turn_length < hypot(dx, dy) + gains.turn_length * abs(p[0] - x[0])) {
+          // ω = k_e Δ with v = u2 + z3 u1 = 0: u = ω (1, −z3).
+          const Scalar omega = gains.rate * delta;
+          return Input(omega, -z3 * omega);
+        }
+      }
+    }
     const Scalar r2 = x[0] * x[0] + x[1] * x[1];
     if (!(r2 >= std::numeric_limits<Scalar>::min())) {
       return Input(gains.rate * p[0], gains.rate * p[1]);  // on D∞: straight to p

@@ -84,8 +84,8 @@ inline constexpr double kMaxGainPeriod = 0.5;
 /// k1 = min(ω_max, kMaxGainPeriod / (3 T)): a heading error of 1 rad asks for the full turn
 /// rate; k2 = 3 k1 (> 2 k1: bounded turning, > k1: Prop. 3.2's invariance); escape rate k2;
 /// η̄ = 4, η_e = 2, h = 2 (η̄ trades the escape's detour against the time law (6) needs to bring
-/// |η| down; section 10, "Tuning"); noise floor 0.1, floor push η_f = 1; the bounds are the
-/// robot's.
+/// |η| down; section 10, "Tuning"); noise floor 0.1, floor push η_f = 1; turning first with
+/// L = v_max / ω_max; the bounds are the robot's.
 /// @throws InvalidParameter naming the first invalid field of @p robot, or the first outside
 /// TunerRange.
 template <typename Scalar>
@@ -101,6 +101,7 @@ PracticalKinematicParams<Scalar> tune_practical(const KinematicRobot<Scalar>& ro
   p.invariant.k1 = k1;
   p.invariant.k2 = Scalar(3) * k1;
   p.singularity.rate = Scalar(3) * k1;
+  p.singularity.turn_length = robot.max_speed / robot.max_turn_rate;
   p.max_speed = robot.max_speed;
   p.max_turn_rate = robot.max_turn_rate;
   p.validate();
