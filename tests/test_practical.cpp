@@ -358,11 +358,19 @@ TEST_CASE("practical tuner output meets the sufficient conditions and the limits
       const PracticalKinematicParamsd p = tune_practical(robot);
       CHECK_NOTHROW(p.validate());
       CHECK(p.invariant.k2 > 2 * p.invariant.k1);  // bounded turning; Prop. 3.2's k2 > k1
-      // One of the two bounds binds: the turn rate (k1 = ω_max) or the sampling (the fastest
-      // rate uses the whole k T = 0.5).
+      // One of the bounds binds: the turn rate (k1 = ω_max, here above v_max / 1 m) or the
+      // sampling (the fastest rate uses the whole k T = 0.5).
       CHECK(p.invariant.k1 <= turn);
       CHECK((p.invariant.k1 == turn ||
              std::abs(p.invariant.k2 * period - kDocumentedGainPeriod) < 1e-12));
+      // A robot faster than it turns (v_max / 1 m > ω_max): k1 = v_max unless sampling binds.
+      KinematicRobotd fast;
+      fast.max_speed = 2.5;
+      fast.max_turn_rate = std::min(turn, 2.0);
+      fast.control_period = period;
+      const double k1 = tune_practical(fast).invariant.k1;
+      CHECK((k1 == 2.5 || std::abs(3 * k1 * period - kDocumentedGainPeriod) < 1e-12));
+      CHECK(k1 <= 2.5);
       CHECK(p.invariant.k2 * period <= kDocumentedGainPeriod + 1e-12);
       CHECK(p.singularity.rate * period <= kDocumentedGainPeriod + 1e-12);
       CHECK(p.singularity.eta_exit < p.eta_bar);

@@ -81,23 +81,26 @@ inline constexpr double kMaxGainPeriod = 0.5;
 
 /// @brief The practical kinematic controller's parameters for @p robot.
 ///
-/// k1 = min(ω_max, kMaxGainPeriod / (3 T)): a heading error of 1 rad asks for the full turn
-/// rate; k2 = 3 k1 (> 2 k1: bounded turning, > k1: Prop. 3.2's invariance); escape rate k2;
-/// η̄ = 4, η_e = 2, h = 2 (η̄ trades the escape's detour against the time law (6) needs to bring
-/// |η| down; section 10, "Tuning"); noise floor 0.1, floor push η_f = 1; turning first with
-/// L = v_max / ω_max; the bounds are the robot's.
+/// k1 = min(max(ω_max, v_max / 1 m), kMaxGainPeriod / (3 T)): a heading error of 1 rad asks for
+/// the full turn rate and a position error of 1 m for the full speed; k2 = 3 k1 (> 2 k1: bounded
+/// turning, > k1: Prop. 3.2's invariance); escape rate k2; η̄ = 4, η_e = 2, h = 2 (η̄ trades the
+/// escape's detour against the time law (6) needs to bring |η| down; section 10, "Tuning"); noise
+/// floor 0.1, floor push η_f = 1; turning first with L = v_max / ω_max; the bounds are the robot's.
 /// @throws InvalidParameter naming the first invalid field of @p robot, or the first outside
 /// TunerRange.
 template <typename Scalar>
 PracticalKinematicParams<Scalar> tune_practical(const KinematicRobot<Scalar>& robot) {
+  using std::max;
   using std::min;
   robot.validate();
   detail::require_tunable_speeds("KinematicRobot::max_speed", robot.max_speed,
                                  "KinematicRobot::max_turn_rate", robot.max_turn_rate,
                                  "KinematicRobot::control_period", robot.control_period);
   PracticalKinematicParams<Scalar> p;  // η̄, η_e, h, a_max and r_f: the defaults
-  const Scalar k1 =
-      min(robot.max_turn_rate, Scalar(kMaxGainPeriod) / (Scalar(3) * robot.control_period));
+  // A heading error of 1 rad asks for at least the full turn rate and a position error of 1 m
+  // for at least the full speed (x1 is in rad, x2 in m): neither bound is left idle.
+  const Scalar k1 = min(max(robot.max_turn_rate, robot.max_speed / Scalar(1)),
+                        Scalar(kMaxGainPeriod) / (Scalar(3) * robot.control_period));
   p.invariant.k1 = k1;
   p.invariant.k2 = Scalar(3) * k1;
   p.singularity.rate = Scalar(3) * k1;
