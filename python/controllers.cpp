@@ -1,6 +1,7 @@
 // The switched controllers (the paper's three and the practical mode's two) and ControlLoop.
 #include "bindings.hpp"
 
+#include <optional>
 #include <unicycle_control/unicycle_control.hpp>
 #include <variant>
 
@@ -41,10 +42,13 @@ void bind_controller(py::module_& m, const char* name, const char* doc) {
           py::arg("state"), py::arg("law"), "The input of one law, whatever eta says.")
       .def(
           "select_law",
-          [](const Controller& c, const py::object& state) {
-            return c.select_law(state_arg<Controller>(state, "state"));
+          [](const Controller& c, const py::object& state, std::optional<Law> previous) {
+            const auto s = state_arg<Controller>(state, "state");
+            return previous ? c.select_law(s, *previous) : c.select_law(s);
           },
-          py::arg("state"), "The law the memoryless switch picks at a state.")
+          py::arg("state"), py::arg("previous") = py::none(),
+          "The law the switch picks at a state: memoryless, or with the hysteresis after the "
+          "previous law.")
       .def(
           "stop",
           [](const Controller& c, const py::object& state) {

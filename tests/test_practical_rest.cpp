@@ -66,6 +66,14 @@ TEST_CASE("floored law closed loop is the derived one with the push inside the f
   const IntegratorInputd on = FlooredInvariantLawd::evaluate(g, IntegratorStated(0, 0, -0.2));
   CHECK(on[0] == Approx(g.k1 * 0.2 / g.floor_eta / std::sqrt(2.0)).epsilon(1e-12));
   CHECK(on[1] == Approx(-g.k1 * 0.2 / g.floor_eta / std::sqrt(2.0)).epsilon(1e-12));
+  // r² = DBL_MIN exactly is off D∞ (the push along x̂ = (1, 0)); below it, on D∞.
+  g.noise_floor = 0.07;
+  const IntegratorStated edge(std::ldexp(1.0, -511), 0, 0.3);
+  const IntegratorInputd at_edge = FlooredInvariantLawd::evaluate(g, edge);
+  const double floor2 = g.noise_floor * g.noise_floor;
+  const double push = g.k1 * (floor2 / (std::ldexp(1.0, -1022) + floor2)) * (0.3 / g.floor_eta);
+  CHECK(at_edge[1] == (-g.k1 * edge[1] - g.k2 * (edge[2] * (edge[0] / floor2))));
+  CHECK(at_edge[0] == -g.k1 * edge[0] + g.k2 * (edge[2] * (edge[1] / floor2)) + push);
   // With no floor it is law (6) exactly, push and all gone.
   g.noise_floor = 0;
   const IntegratorStated x(0.3, -0.2, 0.05);
@@ -300,6 +308,22 @@ TEST_CASE("escape turns on the spot to the line through the goal when that is ch
   CHECK(EscapeLawd::turn_to_line(p.singularity, to_integrator(far)) ==
         Approx(wrap_angle(away - (-1.49))).epsilon(1e-12));
   CHECK(out.input[1] > 0);
+  // The goal straight along the robot's y axis (x = 0): the lines are ±π/2, both with
+  // |η| = (π/2) 30 / √(π²/4 + 900) < η_e; the nearer turn is π/2 − 0.3.
+  const Posed beside(0, 30, 0.3);
+  CHECK(EscapeLawd::turn_to_line(p.singularity, to_integrator(beside)) ==
+        Approx(kPi / 2 - 0.3).epsilon(1e-12));
+  // The exit's distance: between the positions of x and of the exit point's pose (θ = p1,
+  // x2 = p2, x3 kept), by the library's inverse transform.
+  for (const Posed& pose : {far, beside, Posed(-3, 2, 2.2)}) {
+    const IntegratorStated xs = to_integrator(pose);
+    const Eigen::Vector2d e = EscapeLawd::exit_point(p.singularity, xs);
+    const Posed exit = pose_from_integrator(IntegratorStated(e[0], e[1], xs[2]));
+    CHECK(EscapeLawd::exit_distance(p.singularity, xs) ==
+          Approx(std::hypot(exit[0] - pose[0], exit[1] - pose[1])).epsilon(1e-9));
+  }
+  // At the goal's position there is no line: no turn.
+  CHECK(EscapeLawd::turn_to_line(p.singularity, to_integrator(Posed(0, 0, 2.0))) == 0);
   // Closed loop: the position does not move until law (6) takes over, and the run reaches.
   ControlLoop<PracticalKinematicControllerd> loop(p, loop_params());
   SampledSimulationOptionsd options;

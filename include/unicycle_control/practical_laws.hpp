@@ -215,27 +215,34 @@ class EscapeLaw {
     return best;
   }
 
+  /// @brief How far the robot's position is from the exit point's pose (θ = p1, x2 = p2, x3 as
+  /// now) [m]: the driving that the plain escape needs at least.
+  UNICYCLE_CONTROL_INLINE static Scalar exit_distance(const Gains& gains, const State& x) noexcept {
+    using std::cos;
+    using std::hypot;
+    using std::sin;
+    const Eigen::Matrix<Scalar, 2, 1> p = exit_point(gains, x);
+    const Scalar z3 = (x[0] * x[1] - x[2]) / Scalar(2);
+    const Scalar z3_exit = (p[0] * p[1] - x[2]) / Scalar(2);
+    const Scalar dx =
+        (p[1] * cos(p[0]) + z3_exit * sin(p[0])) - (x[1] * cos(x[0]) + z3 * sin(x[0]));
+    const Scalar dy =
+        (p[1] * sin(p[0]) - z3_exit * cos(p[0])) - (x[1] * sin(x[0]) - z3 * cos(x[0]));
+    return hypot(dx, dy);
+  }
+
   /// @brief The law with @p gains that the caller has validated.
   UNICYCLE_CONTROL_INLINE static Input evaluate(const Gains& gains, const State& x) noexcept {
     using std::abs;
-    using std::cos;
-    using std::hypot;
-    using std::min;
-    using std::sin;
     using std::sqrt;
     const Eigen::Matrix<Scalar, 2, 1> p = exit_point(gains, x);
     if (gains.turn_length > Scalar(0)) {
       const Scalar delta = turn_to_line(gains, x);
       if (delta != Scalar(0)) {
-        // The exit point's pose: θ = p1, z3 = (p1 p2 − x3) / 2 (x3 kept), and the distance to it.
-        const Scalar z3 = (x[0] * x[1] - x[2]) / Scalar(2);
-        const Scalar z3_exit = (p[0] * p[1] - x[2]) / Scalar(2);
-        const Scalar dx =
-            (p[1] * cos(p[0]) + z3_exit * sin(p[0])) - (x[1] * cos(x[0]) + z3 * sin(x[0]));
-        const Scalar dy =
-            (p[1] * sin(p[0]) - z3_exit * cos(p[0])) - (x[1] * sin(x[0]) - z3 * cos(x[0]));
-        if (abs(delta) * gains.turn_length < hypot(dx, dy) + gains.turn_length * abs(p[0] - x[0])) {
+        if (abs(delta) * gains.turn_length <
+            exit_distance(gains, x) + gains.turn_length * abs(p[0] - x[0])) {
           // ω = k_e Δ with v = u2 + z3 u1 = 0: u = ω (1, −z3).
+          const Scalar z3 = (x[0] * x[1] - x[2]) / Scalar(2);
           const Scalar omega = gains.rate * delta;
           return Input(omega, -z3 * omega);
         }

@@ -130,6 +130,16 @@ class SwitchedController {
                             params_);
   }
 
+  /// @brief The law compute(state, previous) selects: leaving the invariant law takes
+  /// |η| ≥ η̄ + eta_hysteresis.
+  /// @param state the robot's state in the goal's frame
+  /// @param previous the law active before this call
+  Law select_law(const State& state, Law previous) const noexcept {
+    const auto& s = switched();
+    return Spec::select_law(Spec::coordinates(to_power_form(state), state),
+                            switch_threshold(s.eta_bar, s.eta_hysteresis, previous), params_);
+  }
+
   /// @brief The command that holds the robot where it is: zero, or braking where the spec
   /// tracks velocities.
   Input stop(const State& state) const noexcept { return Spec::stop(state, params_); }

@@ -52,6 +52,9 @@ def test_hysteresis_needs_the_previous_law():
     assert controller.compute(pose).law == uc.Law.SINGULARITY
     assert controller.compute(pose, uc.Law.INVARIANT).law == uc.Law.INVARIANT
     assert controller.compute(pose, previous=uc.Law.SINGULARITY).law == uc.Law.SINGULARITY
+    assert controller.select_law(pose) == uc.Law.SINGULARITY
+    assert controller.select_law(pose, uc.Law.INVARIANT) == uc.Law.INVARIANT
+    assert controller.select_law(pose, previous=uc.Law.SINGULARITY) == uc.Law.SINGULARITY
 
 
 EDITED = {uc.KinematicControllerParams: {"eta_bar": 2.5},
