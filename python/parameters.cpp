@@ -166,7 +166,10 @@ void bind_parameters(py::module_& m) {
       field<PDP>("max_torque", &PDP::max_torque, "|N| bound [N m], > 0 (clamped)"),
       field<PDP>("braking_fraction", &PDP::braking_fraction,
                  "beta [-], in (0, 1]: references low enough to stop with beta |F|/m, "
-                 "beta |N|/I"));
+                 "beta |N|/I"),
+      field<PDP>("outward_fraction", &PDP::outward_fraction,
+                 "epsilon [-], in (0, 1]: moving away, references low enough to stop within "
+                 "epsilon max(d, 1 m)"));
 
   using GT = GoalToleranced;
   py::class_<GT> gt(m, "GoalTolerance", "When the goal counts as reached (all bounds at once).");

@@ -109,6 +109,20 @@ def main():
             if d == 0:
                 best = abs(th) / 2
             check(abs(float(row["t_bound"]) - best) <= 0.006, f"{family}: t_bound {row} vs {best}")
+    # examples/compare_grid.py: one table row per robot, family, rate and controller, and on
+    # lateral starts (the paper's parking problem) the practical mode reaches every start.
+    grid_md = path("grid.md")
+    grid = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "examples",
+                        "compare_grid.py")
+    r = run(sys.executable, grid, compare, "--samples", "6", "--families", "lateral,near",
+            "--rates", "50", "--robots", "k1,2;d10,15,20,20", "--threads", "2", "--out", grid_md)
+    check(r.returncode == 0, f"compare_grid: exit {r.returncode}: {r.stderr}")
+    rows = [l.split("|")[1:-1] for l in open(grid_md).read().splitlines()[2:]]
+    check(len(rows) == 2 * 2 * 2, f"compare_grid: {len(rows)} rows")
+    for cells in rows:
+        cells = [c.strip() for c in cells]
+        if cells[3] == "practical":
+            check(cells[4] == "100.0", f"compare_grid: practical row {cells}")
     # Noise and delay reach the runs: the same starts give other outcomes, and a seeded run
     # repeats exactly.
     plain, noisy, again = path("plain.csv"), path("noisy.csv"), path("noisy2.csv")

@@ -7,6 +7,7 @@
 #include <limits>
 #include <random>
 
+#include "practical_support.hpp"
 #include "test_support.hpp"
 #include "unicycle_control/control_loop.hpp"
 #include "unicycle_control/dynamic_model.hpp"
@@ -93,13 +94,6 @@ RunBounds run(const Model& model, Loop& loop, const typename Model::State& initi
   b.reached = loop.goal_reached() && std::hypot(end[0], end[1]) <= 0.01 &&
               std::abs(wrap_angle(end[2])) <= kPi / 180;
   return b;
-}
-
-ControlLoopParamsd practical_loop_params() {
-  ControlLoopParamsd p;
-  p.stop_at_goal = true;
-  p.settle_updates = 3;
-  return p;
 }
 
 }  // namespace
@@ -284,7 +278,7 @@ TEST_CASE("practical kinematic mode reaches every seeded start within the bounds
   const PracticalKinematicParamsd params = tune_practical(KinematicRobotd{});
   for (int i = 0; i < 200; ++i) {
     const Posed start = disc_start(gen);
-    ControlLoop<PracticalKinematicControllerd> loop(params, practical_loop_params());
+    ControlLoop<PracticalKinematicControllerd> loop(params, test_support::practical_loop_params());
     const RunBounds b = run(model, loop, start, 0, 0, 0);
     INFO("start " << start.transpose());
     CHECK(b.finite);
@@ -305,7 +299,7 @@ TEST_CASE("practical dynamic mode reaches every seeded start within the bounds",
     const Posed start = disc_start(gen);
     DynamicStated initial = DynamicStated::Zero();
     initial.head<3>() = start;
-    ControlLoop<PracticalDynamicControllerd> loop(params, practical_loop_params());
+    ControlLoop<PracticalDynamicControllerd> loop(params, test_support::practical_loop_params());
     const RunBounds b = run(model, loop, initial, 0, 0, 0);
     INFO("start " << start.transpose());
     CHECK(b.finite);
@@ -327,12 +321,12 @@ TEST_CASE("practical mode holds the goal under seeded measurement noise", "[prac
   for (int i = 0; i < 100; ++i) {
     const Posed start = disc_start(gen);
     ControlLoop<PracticalKinematicControllerd> k(tune_practical(KinematicRobotd{}),
-                                                 practical_loop_params());
+                                                 test_support::practical_loop_params());
     const RunBounds a = run(kinematic, k, start, 0.01, kPi / 180, 100 + i);
     DynamicStated initial = DynamicStated::Zero();
     initial.head<3>() = start;
     ControlLoop<PracticalDynamicControllerd> d(tune_practical(DynamicRobotd{}),
-                                               practical_loop_params());
+                                               test_support::practical_loop_params());
     const RunBounds b = run(dynamic, d, initial, 0.01, kPi / 180, 200 + i);
     for (const RunBounds* r : {&a, &b}) {
       CHECK(r->finite);
@@ -604,10 +598,11 @@ TEST_CASE("practical dynamic reference can be braked to rest at the goal", "[pra
   PracticalDynamicParamsd p;
   p.max_force = 30;  // a = 1.5 m/s² and α = 0.4 rad/s², so no factor in the bounds is 1
   p.max_torque = 12;
-  const PracticalDynamicControllerd controller(p);
   const double a = p.braking_fraction * p.max_force / p.model.mass;
   const double alpha = p.braking_fraction * p.max_torque / p.model.inertia;
-  int speed_binds = 0, turn_binds = 0;
+  int speed_binds = 0, turn_binds = 0, outward_binds = 0;
+  p.outward_fraction = 0.07;
+  const PracticalDynamicControllerd controller(p);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   for (int i = 0; i < 5000; ++i) {
     const double d = 0.002 + 0.2 * unit(gen), bearing = 2 * kPi * unit(gen);
@@ -621,12 +616,32 @@ TEST_CASE("practical dynamic reference can be braked to rest at the goal", "[pra
     const double z2 = s[0] * std::cos(s[2]) + s[1] * std::sin(s[2]);
     const bool closing = v_ref * z2 < 0, turning_back = w_ref * s[2] < 0;
     if (closing) CHECK(std::abs(v_ref) <= speed_bound * (1 + 1e-9));
+    // Opening the distance: within √(2 β a ε max(d, 1 m)) (d ≤ 0.2 m here: 1 m).
+    const double outward_bound = std::sqrt(2 * a * p.outward_fraction * 1.0);
+    if (!closing) CHECK(std::abs(v_ref) <= outward_bound * (1 + 1e-9));
     if (turning_back) CHECK(std::abs(w_ref) <= turn_bound * (1 + 1e-9));
     speed_binds += closing && std::abs(v_ref) > 0.999 * speed_bound ? 1 : 0;
     turn_binds += turning_back && std::abs(w_ref) > 0.999 * turn_bound ? 1 : 0;
   }
   CHECK(speed_binds > 50);
   CHECK(turn_binds > 20);
+  // Farther out (0.5-4 m), where the outward bound √(2 β a ε max(d, 1 m)) is below the cap;
+  // b_v = 1/s, so that F = m b_v v_ref is not clamped and shows v_ref.
+  PracticalDynamicParamsd slow = p;
+  slow.speed_bandwidth = 1;
+  const PracticalDynamicControllerd outward(slow);
+  for (int i = 0; i < 5000; ++i) {
+    const double d = 0.5 + 3.5 * unit(gen), bearing = 2 * kPi * unit(gen);
+    DynamicStated s;
+    s << d * std::cos(bearing), d * std::sin(bearing), 2 * unit(gen) - 1, 0, 0;
+    const double v_ref = outward.compute(s).input[0] / (slow.model.mass * slow.speed_bandwidth);
+    const double z2 = s[0] * std::cos(s[2]) + s[1] * std::sin(s[2]);
+    if (v_ref * z2 < 0) continue;  // closing
+    const double outward_bound = std::sqrt(2 * a * p.outward_fraction * std::max(d, 1.0));
+    CHECK(std::abs(v_ref) <= outward_bound * (1 + 1e-9));
+    outward_binds += std::abs(v_ref) > 0.999 * outward_bound ? 1 : 0;
+  }
+  CHECK(outward_binds > 20);
 }
 
 TEST_CASE("floored switch compares x3 with eta bar times the floored radius", "[practical]") {

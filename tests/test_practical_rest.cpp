@@ -7,6 +7,7 @@
 #include <random>
 #include <vector>
 
+#include "practical_support.hpp"
 #include "test_support.hpp"
 #include "unicycle_control/control_loop.hpp"
 #include "unicycle_control/dynamic_model.hpp"
@@ -25,13 +26,6 @@ constexpr double kPi = 3.14159265358979323846;
 // Positions and headings from a millimetre (and a tenth of a degree) to a metre (and π).
 std::vector<double> offsets() { return {0.0, 1e-3, -1e-3, 1e-2, -3e-2, 0.1, -0.15, 0.3, -1.0}; }
 std::vector<double> headings() { return {0.0, 2e-3, -0.02, 0.1, -0.5, 1.5, -3.0}; }
-
-ControlLoopParamsd loop_params() {
-  ControlLoopParamsd p;
-  p.stop_at_goal = true;
-  p.settle_updates = 3;
-  return p;
-}
 
 }  // namespace
 
@@ -147,7 +141,8 @@ TEST_CASE("practical mode reaches lateral offsets from 1 mm to 1 m on robots fro
       SampledSimulationOptionsd options;
       options.control_period = kr.control_period;
       options.duration = 40 + 2 * kPi / kr.max_turn_rate + 4 * std::abs(y) / kr.max_speed;
-      ControlLoop<PracticalKinematicControllerd> k(tune_practical(kr), loop_params());
+      ControlLoop<PracticalKinematicControllerd> k(tune_practical(kr),
+                                                   test_support::practical_loop_params());
       const Posed end_k = run_sampled(km, k, Posed(0, y, 0), options, detail::PerfectMeasurement{},
                                       detail::IdealActuator{}, [](const auto&) {});
       CHECK(k.goal_reached());
@@ -155,7 +150,8 @@ TEST_CASE("practical mode reaches lateral offsets from 1 mm to 1 m on robots fro
       CHECK(std::abs(wrap_angle(end_k[2])) <= kPi / 180);
       DynamicStated start = DynamicStated::Zero();
       start[1] = y;
-      ControlLoop<PracticalDynamicControllerd> d(tune_practical(dr), loop_params());
+      ControlLoop<PracticalDynamicControllerd> d(tune_practical(dr),
+                                                 test_support::practical_loop_params());
       options.duration += 20;
       const DynamicStated end_d = run_sampled(dm, d, start, options, detail::PerfectMeasurement{},
                                               detail::IdealActuator{}, [](const auto&) {});
@@ -184,7 +180,7 @@ FaultRun fault_run(double force_sign, double torque_sign, double model_factor) {
   PracticalDynamicParamsd params = tune_practical(DynamicRobotd{});  // the plant's robot
   params.model.mass *= model_factor;  // the controller's estimate, a factor off
   params.model.inertia *= model_factor;
-  ControlLoopParamsd lp = loop_params();
+  ControlLoopParamsd lp = test_support::practical_loop_params();
   lp.safety = SafetyGuardd{};
   ControlLoop<PracticalDynamicControllerd> loop(params, lp);
   SampledSimulationOptionsd options;
@@ -325,7 +321,7 @@ TEST_CASE("escape turns on the spot to the line through the goal when that is ch
   // At the goal's position there is no line: no turn.
   CHECK(EscapeLawd::turn_to_line(p.singularity, to_integrator(Posed(0, 0, 2.0))) == 0);
   // Closed loop: the position does not move until law (6) takes over, and the run reaches.
-  ControlLoop<PracticalKinematicControllerd> loop(p, loop_params());
+  ControlLoop<PracticalKinematicControllerd> loop(p, test_support::practical_loop_params());
   SampledSimulationOptionsd options;
   options.duration = 120;
   double moved_while_turning = 0;
@@ -377,7 +373,8 @@ TEST_CASE("practical mode reaches far starts on seeded robots from the range",
     const Posed start(d * std::cos(b), d * std::sin(b), wrap_angle(2 * kPi * unit(gen)));
     INFO("robot |v| " << kr.max_speed << " |w| " << kr.max_turn_rate << " start "
                       << start.transpose());
-    ControlLoop<PracticalKinematicControllerd> loop(tune_practical(kr), loop_params());
+    ControlLoop<PracticalKinematicControllerd> loop(tune_practical(kr),
+                                                    test_support::practical_loop_params());
     SampledSimulationOptionsd options;
     options.control_period = kr.control_period;
     options.duration = 3 * (d / kr.max_speed + 2 * kPi / kr.max_turn_rate) + 20;

@@ -205,6 +205,8 @@ std::vector<Field<S>> all_fields() {
                     practical_dynamic([](PD& p, S v) { p.max_torque = v; })});
   fields.push_back({"PracticalDynamicParams::braking_fraction",
                     practical_dynamic([](PD& p, S v) { p.braking_fraction = v; })});
+  fields.push_back({"PracticalDynamicParams::outward_fraction",
+                    practical_dynamic([](PD& p, S v) { p.outward_fraction = v; })});
   fields.push_back(
       {"DynamicModelParams::mass", practical_dynamic([](PD& p, S v) { p.model.mass = v; })});
   fields.push_back({"PracticalKinematicParams::max_speed",
@@ -310,6 +312,7 @@ TEMPLATE_TEST_CASE("every parameter rejects non-finite zero and negative values"
         "SampledSimulationOptions::physics_dt",      // ≤ control_period
         "EscapeGains::eta_exit",                     // < eta_bar
         "PracticalDynamicParams::braking_fraction",  // ≤ 1
+        "PracticalDynamicParams::outward_fraction",  // ≤ 1
         "KinematicRobot::control_period",            // the tuner's gains 0.5 / (3 T) > 0
         "DynamicRobot::control_period"};
     // The robots' fields go through tune_practical(), which takes only TunerRange (tested with

@@ -176,6 +176,10 @@ struct PracticalDynamicParams {
   /// β [-], in (0, 1]: the reference speed and turn rate are kept low enough to stop at the goal
   /// with β |F|/m and β |N|/I.
   Scalar braking_fraction = Scalar(0.5);
+  /// ε [-], in (0, 1]: moving away from the goal, the reference speed is kept low enough to stop
+  /// within ε max(d, 1 m) with β |F|/m, d the distance to the goal: the share of the excursion
+  /// left to braking (the tracking lag takes the rest).
+  Scalar outward_fraction = Scalar(0.05);
 
   /// @throws InvalidParameter naming the first invalid field.
   void validate() const {
@@ -189,6 +193,11 @@ struct PracticalDynamicParams {
     if (!(braking_fraction <= Scalar(1))) {
       throw InvalidParameter("PracticalDynamicParams::braking_fraction",
                              detail::format_value(braking_fraction), "must be <= 1");
+    }
+    detail::require_positive("PracticalDynamicParams::outward_fraction", outward_fraction);
+    if (!(outward_fraction <= Scalar(1))) {
+      throw InvalidParameter("PracticalDynamicParams::outward_fraction",
+                             detail::format_value(outward_fraction), "must be <= 1");
     }
   }
 };
@@ -229,18 +238,21 @@ struct PracticalDynamicControllerSpec
     using std::min;
     using std::sqrt;
     // Bounds that can still be braked to zero at the goal with a fraction of |F|/m, |N|/I:
-    // |v| ≤ √(2 a d) while v closes the distance d (v z2 < 0), |ω| ≤ √(2 α |θ|) while ω turns
-    // towards the goal's heading (ω θ < 0); the caps alone otherwise, so that leaving the goal's
-    // heading or position (from D∞, say, where θ = 0) is never bounded to zero. The scaling
-    // keeps the path (section 10).
+    // |v| ≤ √(2 a d) while v closes the distance d (v z2 < 0), √(2 a ε max(d, 1 m)) while it
+    // opens it; |ω| ≤ √(2 α |θ|) while ω turns towards the goal's heading (ω θ < 0), the cap
+    // otherwise. Neither is 0 where the robot must leave the goal's heading or position (from
+    // D∞, say, where θ = 0). The scaling keeps the path (section 10).
     const Velocity<Scalar> wanted = detail::velocity_from_integrator_input(z, u);
     const Scalar distance = sqrt(z[1] * z[1] + z[2] * z[2]);
     const Scalar a = params.braking_fraction * params.max_force / params.model.mass;
     const Scalar alpha = params.braking_fraction * params.max_torque / params.model.inertia;
     const bool closing = wanted[input_index::kLinear] * z[1] < Scalar(0);
     const bool turning_back = wanted[input_index::kAngular] * z[0] < Scalar(0);
-    const Scalar speed = closing ? min(params.kinematic.max_speed, sqrt(Scalar(2) * a * distance))
-                                 : params.kinematic.max_speed;
+    // Moving away, low enough to stop within ε max(d, 1 m): the excursion's braking share.
+    const Scalar room =
+        closing ? distance
+                : params.outward_fraction * (distance > Scalar(1) ? distance : Scalar(1));
+    const Scalar speed = min(params.kinematic.max_speed, sqrt(Scalar(2) * a * room));
     const Scalar turn =
         turning_back ? min(params.kinematic.max_turn_rate, sqrt(Scalar(2) * alpha * abs(z[0])))
                      : params.kinematic.max_turn_rate;
