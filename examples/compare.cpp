@@ -615,7 +615,8 @@ int compare(const Options& o) {
     const std::string t50 = format_time(t.reach.percentile(50));
     const std::string t90 = format_time(t.reach.percentile(90));
     const double t90_bound = t.bound.percentile(90);
-    const double ratio = t.reach.percentile(90) / t90_bound;
+    const double ratio = t90_bound > 0 ? t.reach.percentile(90) / t90_bound
+                                       : std::numeric_limits<double>::quiet_NaN();
     char ratio_text[32] = "";
     if (std::isfinite(ratio)) std::snprintf(ratio_text, sizeof ratio_text, "%.2f", ratio);
     const char* name = o.controllers[static_cast<std::size_t>(c)].c_str();

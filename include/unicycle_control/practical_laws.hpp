@@ -195,6 +195,7 @@ class EscapeLaw {
     using std::abs;
     using std::atan2;
     using std::cos;
+    using std::hypot;
     using std::sin;
     using std::sqrt;
     // The pose of x (θ as the law sees it): z3 = (x1 x2 − x3) / 2, (x, y) from (z2, z3).
@@ -209,7 +210,7 @@ class EscapeLaw {
     for (const Scalar line : {toward, toward + Scalar(EIGEN_PI)}) {
       const Scalar delta = wrap_angle(Scalar(line - theta));
       const Scalar x1 = theta + delta;  // there z3 = 0, x2 = ±d, x3 = x1 x2: |η| = |x1| d / r
-      const Scalar eta = abs(x1) * d / sqrt(x1 * x1 + d * d);
+      const Scalar eta = abs(x1) * (d / hypot(x1, d));  // hypot > 0: d > 0, no underflow
       if (eta < gains.eta_exit && (best == Scalar(0) || abs(delta) < abs(best))) best = delta;
     }
     return best;

@@ -53,10 +53,14 @@ struct DynamicRobot {
 /// measured (README, comparison): |v| 0.1–3 m/s, |ω| 0.3–6 rad/s, F/m and N/I 0.2–10 (m/s²,
 /// rad/s²), control periods 1–100 ms. Outside it the tuner throws InvalidParameter.
 struct TunerRange {
-  static constexpr double kMinSpeed = 0.1, kMaxSpeed = 3;                 ///< |v| bound [m/s]
-  static constexpr double kMinTurnRate = 0.3, kMaxTurnRate = 6;           ///< |ω| bound [rad/s]
-  static constexpr double kMinAcceleration = 0.2, kMaxAcceleration = 10;  ///< F/m, N/I
-  static constexpr double kMinPeriod = 0.001, kMaxPeriod = 0.1;           ///< T [s]
+  static constexpr double kMinSpeed = 0.1;         ///< smallest |v| bound [m/s]
+  static constexpr double kMaxSpeed = 3;           ///< largest |v| bound [m/s]
+  static constexpr double kMinTurnRate = 0.3;      ///< smallest |ω| bound [rad/s]
+  static constexpr double kMaxTurnRate = 6;        ///< largest |ω| bound [rad/s]
+  static constexpr double kMinAcceleration = 0.2;  ///< smallest F/m [m/s²] and N/I [rad/s²]
+  static constexpr double kMaxAcceleration = 10;   ///< largest F/m [m/s²] and N/I [rad/s²]
+  static constexpr double kMinPeriod = 0.001;      ///< shortest control period T [s]
+  static constexpr double kMaxPeriod = 0.1;        ///< longest control period T [s]
 };
 
 namespace detail {
