@@ -70,9 +70,14 @@ target_compile_options(unicycle_control_fast_math_tests PRIVATE -ffast-math)
 catch_discover_tests(unicycle_control_fast_math_tests EXTRA_ARGS --warn NoTests)
 
 # Reads the floating-point exception flags: nothing else may run in its process.
+# Clang, without FENV_ACCESS, may evaluate both sides of a branch and raise flags the program
+# never would (it did, on the practical laws in float at -O2); maytrap forbids that, as GCC's
+# default -ftrapping-math does, so the flags read are the program's own.
 add_executable(unicycle_control_finite_sweep test_finite_sweep.cpp)
 target_link_libraries(unicycle_control_finite_sweep PRIVATE
   unicycle_control::unicycle_control unicycle_control_catch_main unicycle_control_dev_options)
+target_compile_options(unicycle_control_finite_sweep PRIVATE
+  $<$<CXX_COMPILER_ID:Clang>:-ffp-exception-behavior=maytrap>)
 catch_discover_tests(unicycle_control_finite_sweep EXTRA_ARGS --warn NoTests)
 
 # Property-based tests (RapidCheck, Debian librapidcheck-dev), seeded for reproducible CI runs.

@@ -58,7 +58,8 @@ class Sampler {
   std::uniform_int_distribution<int> pick_{0, 1 << 20};
   std::uniform_real_distribution<double> exponent_{-6.0, 6.0};
   std::bernoulli_distribution sign_{0.5};
-  std::uniform_real_distribution<double> angle_{-100 * EIGEN_PI, 100 * EIGEN_PI};
+  std::uniform_real_distribution<double> angle_{static_cast<double>(-100 * EIGEN_PI),
+                                                static_cast<double>(100 * EIGEN_PI)};
 };
 
 struct Tally {
