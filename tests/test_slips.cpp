@@ -183,7 +183,9 @@ TEST_CASE("the practical command is scaled into the limits along its direction",
                                    ? FlooredInvariantLawd::evaluate(p.invariant, x)
                                    : EscapeLawd::evaluate(p.singularity, x);
     const double v = u[1] + z[2] * u[0], w = u[0];  // v = u2 + z3 u1, w = u1
-    const double s = std::min({1.0, 0.7 / std::abs(v), 1.3 / std::abs(w)});
+    // (a zero channel does not bind: divide by at least its bound's scale, never by 0)
+    const double s =
+        std::min({1.0, 0.7 / std::max(std::abs(v), 1e-300), 1.3 / std::max(std::abs(w), 1e-300)});
     REQUIRE(s < 1);  // the limits bind here
     CHECK(out.input[0] == Approx(s * v).epsilon(1e-12));
     CHECK(out.input[1] == Approx(s * w).epsilon(1e-12));
