@@ -36,7 +36,6 @@ constexpr double kStartRadius = 10.0;   // starts uniform over the disc of this 
 constexpr double kHeldPosition = 0.03;  // held: within 3 cm and 3 degrees over the last 10 s
 constexpr double kHeldHeading = 3 * kPi / 180;
 constexpr double kHeldWindow = 10.0;
-constexpr int kSettleUpdates = 3;  // practical: the goal latches after 3 updates within tolerance
 constexpr double kTrackingGain = 200.0;  // F = 200 (v_ref - v), N = 200 (w_ref - w): Table 1
 
 constexpr const char* kSummaryHeader =
@@ -256,15 +255,6 @@ Outcome run_one(const Options& o, const Model& model, Loop& loop, const uc::Pose
   return r;
 }
 
-// The practical mode's loop on either robot: it stops at the goal once kSettleUpdates
-// consecutive updates are within tolerance (so measurement noise cannot latch the stop early).
-uc::ControlLoopParamsd practical_loop_params() {
-  uc::ControlLoopParamsd p;
-  p.stop_at_goal = true;
-  p.settle_updates = kSettleUpdates;
-  return p;
-}
-
 Outcome run_controller(const Options& o, const std::string& name, long index,
                        Path* path = nullptr) {
   const uc::Posed start = start_pose(o, index);
@@ -282,8 +272,9 @@ Outcome run_controller(const Options& o, const std::string& name, long index,
       robot.max_speed = o.limit_a;
       robot.max_turn_rate = o.limit_b;
       robot.control_period = 1.0 / o.rate;
+      robot.position_noise = o.noise_xy;  // the tuner raises the noise floor with it
       uc::ControlLoop<uc::PracticalKinematicControllerd> loop(uc::tune_practical(robot),
-                                                              practical_loop_params());
+                                                              uc::practical_loop_params<double>());
       return run_one(o, model, loop, start, index, limit, path);
     }
     if (name == "graceful") {
@@ -324,10 +315,12 @@ Outcome run_controller(const Options& o, const std::string& name, long index,
     robot.max_speed = o.speed_cap;
     robot.max_turn_rate = o.turn_cap;
     robot.control_period = 1.0 / o.rate;
+    robot.position_noise = o.noise_xy;  // the tuner raises the noise floor with it
     uc::PracticalDynamicParamsd params = uc::tune_practical(robot);
     params.model.mass *= o.mass_factor;
     params.model.inertia *= o.inertia_factor;
-    uc::ControlLoop<uc::PracticalDynamicControllerd> loop(params, practical_loop_params());
+    uc::ControlLoop<uc::PracticalDynamicControllerd> loop(params,
+                                                          uc::practical_loop_params<double>());
     return run_one(o, model, loop, start, index, limit, path);
   }
   if (name == "paper-tracked") {

@@ -171,6 +171,11 @@ void bind_models(py::module_& m) {
   m.def(
       "tune_practical", [](const DynamicRobotd& robot) { return tune_practical(robot); },
       py::arg("robot"), "PracticalDynamicParams for a force-driven robot.");
+  m.def(
+      "practical_loop_params", [] { return practical_loop_params<double>(); },
+      "The ControlLoopParams the practical mode is run with: stop at the goal once the latest "
+      "measurement and the mean of the last 3 are within 1 cm and 1 degree (and |v|, |omega| <= "
+      "0.03 on a dynamic robot).");
 }
 
 }  // namespace unicycle_control::python

@@ -218,7 +218,9 @@ void bind_parameters(py::module_& m) {
   py::class_<KR> kr(m, "KinematicRobot", "What tune_practical() needs of a velocity-driven robot.");
   def_fields(kr, field<KR>("max_speed", &KR::max_speed, "|v| bound [m/s], > 0"),
              field<KR>("max_turn_rate", &KR::max_turn_rate, "|omega| bound [rad/s], > 0"),
-             field<KR>("control_period", &KR::control_period, "T [s], > 0"));
+             field<KR>("control_period", &KR::control_period, "T [s], > 0"),
+             field<KR>("position_noise", &KR::position_noise,
+                       "sigma of the measured x and y [m], >= 0: raises the noise floor"));
   using DR = DynamicRobotd;
   py::class_<DR> dr(m, "DynamicRobot", "What tune_practical() needs of a force-driven robot.");
   def_fields(dr, field<DR>("model", &DR::model, "m [kg], I [kg m^2]"),
@@ -226,7 +228,9 @@ void bind_parameters(py::module_& m) {
              field<DR>("max_torque", &DR::max_torque, "|N| bound [N m], > 0"),
              field<DR>("max_speed", &DR::max_speed, "|v| to keep to [m/s], > 0"),
              field<DR>("max_turn_rate", &DR::max_turn_rate, "|omega| to keep to [rad/s], > 0"),
-             field<DR>("control_period", &DR::control_period, "T [s], > 0"));
+             field<DR>("control_period", &DR::control_period, "T [s], > 0"),
+             field<DR>("position_noise", &DR::position_noise,
+                       "sigma of the measured x and y [m], >= 0: raises the noise floor"));
 }
 
 }  // namespace unicycle_control::python

@@ -25,7 +25,8 @@ add_executable(unicycle_control_tests
   test_control_loop.cpp
   test_practical.cpp
   test_practical_rest.cpp
-  test_slips.cpp)
+  test_slips.cpp
+  test_loop_parts.cpp)
 target_link_libraries(unicycle_control_tests PRIVATE
   unicycle_control::unicycle_control unicycle_control_catch_main unicycle_control_dev_options)
 catch_discover_tests(unicycle_control_tests EXTRA_ARGS --warn NoTests)

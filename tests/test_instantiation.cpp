@@ -54,7 +54,12 @@ namespace unicycle_control {
   template class ControlLoop<PracticalKinematicController<S>>;                      \
   template class ControlLoop<PracticalDynamicController<S>>;                        \
   template struct KinematicRobot<S>;                                                \
-  template struct DynamicRobot<S>;
+  template struct DynamicRobot<S>;                                                  \
+  template class GoalLatch<Pose<S>>;                                                \
+  template class GoalLatch<DynamicState<S>>;                                        \
+  template class HeadingUnwrapper<S>;                                               \
+  template class SafetyMonitor<S>;                                                  \
+  template class SafetyBrake<S>;
 
 UNICYCLE_CONTROL_INSTANTIATE(float)
 UNICYCLE_CONTROL_INSTANTIATE(double)

@@ -7,7 +7,6 @@
 #include <limits>
 #include <random>
 
-#include "practical_support.hpp"
 #include "test_support.hpp"
 #include "unicycle_control/control_loop.hpp"
 #include "unicycle_control/dynamic_model.hpp"
@@ -278,7 +277,7 @@ TEST_CASE("practical kinematic mode reaches every seeded start within the bounds
   const PracticalKinematicParamsd params = tune_practical(KinematicRobotd{});
   for (int i = 0; i < 200; ++i) {
     const Posed start = disc_start(gen);
-    ControlLoop<PracticalKinematicControllerd> loop(params, test_support::practical_loop_params());
+    ControlLoop<PracticalKinematicControllerd> loop(params, practical_loop_params<double>());
     const RunBounds b = run(model, loop, start, 0, 0, 0);
     INFO("start " << start.transpose());
     CHECK(b.finite);
@@ -299,7 +298,7 @@ TEST_CASE("practical dynamic mode reaches every seeded start within the bounds",
     const Posed start = disc_start(gen);
     DynamicStated initial = DynamicStated::Zero();
     initial.head<3>() = start;
-    ControlLoop<PracticalDynamicControllerd> loop(params, test_support::practical_loop_params());
+    ControlLoop<PracticalDynamicControllerd> loop(params, practical_loop_params<double>());
     const RunBounds b = run(model, loop, initial, 0, 0, 0);
     INFO("start " << start.transpose());
     CHECK(b.finite);
@@ -321,12 +320,12 @@ TEST_CASE("practical mode holds the goal under seeded measurement noise", "[prac
   for (int i = 0; i < 100; ++i) {
     const Posed start = disc_start(gen);
     ControlLoop<PracticalKinematicControllerd> k(tune_practical(KinematicRobotd{}),
-                                                 test_support::practical_loop_params());
+                                                 practical_loop_params<double>());
     const RunBounds a = run(kinematic, k, start, 0.01, kPi / 180, 100 + i);
     DynamicStated initial = DynamicStated::Zero();
     initial.head<3>() = start;
     ControlLoop<PracticalDynamicControllerd> d(tune_practical(DynamicRobotd{}),
-                                               test_support::practical_loop_params());
+                                               practical_loop_params<double>());
     const RunBounds b = run(dynamic, d, initial, 0.01, kPi / 180, 200 + i);
     for (const RunBounds* r : {&a, &b}) {
       CHECK(r->finite);

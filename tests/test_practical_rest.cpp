@@ -7,7 +7,6 @@
 #include <random>
 #include <vector>
 
-#include "practical_support.hpp"
 #include "test_support.hpp"
 #include "unicycle_control/control_loop.hpp"
 #include "unicycle_control/dynamic_model.hpp"
@@ -142,7 +141,7 @@ TEST_CASE("practical mode reaches lateral offsets from 1 mm to 1 m on robots fro
       options.control_period = kr.control_period;
       options.duration = 40 + 2 * kPi / kr.max_turn_rate + 4 * std::abs(y) / kr.max_speed;
       ControlLoop<PracticalKinematicControllerd> k(tune_practical(kr),
-                                                   test_support::practical_loop_params());
+                                                   practical_loop_params<double>());
       const Posed end_k = run_sampled(km, k, Posed(0, y, 0), options, detail::PerfectMeasurement{},
                                       detail::IdealActuator{}, [](const auto&) {});
       CHECK(k.goal_reached());
@@ -151,7 +150,7 @@ TEST_CASE("practical mode reaches lateral offsets from 1 mm to 1 m on robots fro
       DynamicStated start = DynamicStated::Zero();
       start[1] = y;
       ControlLoop<PracticalDynamicControllerd> d(tune_practical(dr),
-                                                 test_support::practical_loop_params());
+                                                 practical_loop_params<double>());
       options.duration += 20;
       const DynamicStated end_d = run_sampled(dm, d, start, options, detail::PerfectMeasurement{},
                                               detail::IdealActuator{}, [](const auto&) {});
@@ -180,7 +179,7 @@ FaultRun fault_run(double force_sign, double torque_sign, double model_factor) {
   PracticalDynamicParamsd params = tune_practical(DynamicRobotd{});  // the plant's robot
   params.model.mass *= model_factor;  // the controller's estimate, a factor off
   params.model.inertia *= model_factor;
-  ControlLoopParamsd lp = test_support::practical_loop_params();
+  ControlLoopParamsd lp = practical_loop_params<double>();
   lp.safety = SafetyGuardd{};
   ControlLoop<PracticalDynamicControllerd> loop(params, lp);
   SampledSimulationOptionsd options;
@@ -321,7 +320,7 @@ TEST_CASE("escape turns on the spot to the line through the goal when that is ch
   // At the goal's position there is no line: no turn.
   CHECK(EscapeLawd::turn_to_line(p.singularity, to_integrator(Posed(0, 0, 2.0))) == 0);
   // Closed loop: the position does not move until law (6) takes over, and the run reaches.
-  ControlLoop<PracticalKinematicControllerd> loop(p, test_support::practical_loop_params());
+  ControlLoop<PracticalKinematicControllerd> loop(p, practical_loop_params<double>());
   SampledSimulationOptionsd options;
   options.duration = 120;
   double moved_while_turning = 0;
@@ -374,7 +373,7 @@ TEST_CASE("practical mode reaches far starts on seeded robots from the range",
     INFO("robot |v| " << kr.max_speed << " |w| " << kr.max_turn_rate << " start "
                       << start.transpose());
     ControlLoop<PracticalKinematicControllerd> loop(tune_practical(kr),
-                                                    test_support::practical_loop_params());
+                                                    practical_loop_params<double>());
     SampledSimulationOptionsd options;
     options.control_period = kr.control_period;
     options.duration = 3 * (d / kr.max_speed + 2 * kPi / kr.max_turn_rate) + 20;

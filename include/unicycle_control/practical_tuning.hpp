@@ -4,7 +4,9 @@
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 
+#include "unicycle_control/control_loop.hpp"
 #include "unicycle_control/detail/aliases.hpp"
 #include "unicycle_control/detail/validation.hpp"
 #include "unicycle_control/dynamic_model_params.hpp"
@@ -12,18 +14,23 @@
 
 namespace unicycle_control {
 
-/// @brief A kinematic robot: velocity bounds and the control period.
+/// @brief A kinematic robot: velocity bounds, the control period and the measurement noise.
 template <typename Scalar>
 struct KinematicRobot {
   Scalar max_speed = Scalar(1);          ///< |v| bound [m/s], > 0
   Scalar max_turn_rate = Scalar(2);      ///< |ω| bound [rad/s], > 0
   Scalar control_period = Scalar(0.01);  ///< T [s], > 0
+  /// σ of the measured x and y [m], ≥ 0 (0: noise-free). The noise floor r_f is raised with it
+  /// so that the loop stays mean-square stable about the goal (section 10, "Noise and the
+  /// period").
+  Scalar position_noise = Scalar(0);
 
   /// @throws InvalidParameter naming the first invalid field.
   void validate() const {
     detail::require_positive("KinematicRobot::max_speed", max_speed);
     detail::require_positive("KinematicRobot::max_turn_rate", max_turn_rate);
     detail::require_positive("KinematicRobot::control_period", control_period);
+    detail::require_non_negative("KinematicRobot::position_noise", position_noise);
   }
 };
 
@@ -37,6 +44,7 @@ struct DynamicRobot {
   Scalar max_speed = Scalar(1);          ///< |v| to keep to [m/s], > 0
   Scalar max_turn_rate = Scalar(2);      ///< |ω| to keep to [rad/s], > 0
   Scalar control_period = Scalar(0.01);  ///< T [s], > 0
+  Scalar position_noise = Scalar(0);  ///< σ of the measured x and y [m], ≥ 0: KinematicRobot's
 
   /// @throws InvalidParameter naming the first invalid field.
   void validate() const {
@@ -46,21 +54,24 @@ struct DynamicRobot {
     detail::require_positive("DynamicRobot::max_speed", max_speed);
     detail::require_positive("DynamicRobot::max_turn_rate", max_turn_rate);
     detail::require_positive("DynamicRobot::control_period", control_period);
+    detail::require_non_negative("DynamicRobot::position_noise", position_noise);
   }
 };
 
 /// @brief The range of robots tune_practical() supports, where the practical mode's targets were
 /// measured (README, comparison): |v| 0.1–3 m/s, |ω| 0.3–6 rad/s, F/m and N/I 0.2–10 (m/s²,
-/// rad/s²), control periods 1–100 ms. Outside it the tuner throws InvalidParameter.
+/// rad/s²), control periods 1–100 ms, position noise σ up to 5 cm. Outside it the tuner throws
+/// InvalidParameter.
 struct TunerRange {
-  static constexpr double kMinSpeed = 0.1;         ///< smallest |v| bound [m/s]
-  static constexpr double kMaxSpeed = 3;           ///< largest |v| bound [m/s]
-  static constexpr double kMinTurnRate = 0.3;      ///< smallest |ω| bound [rad/s]
-  static constexpr double kMaxTurnRate = 6;        ///< largest |ω| bound [rad/s]
-  static constexpr double kMinAcceleration = 0.2;  ///< smallest F/m [m/s²] and N/I [rad/s²]
-  static constexpr double kMaxAcceleration = 10;   ///< largest F/m [m/s²] and N/I [rad/s²]
-  static constexpr double kMinPeriod = 0.001;      ///< shortest control period T [s]
-  static constexpr double kMaxPeriod = 0.1;        ///< longest control period T [s]
+  static constexpr double kMinSpeed = 0.1;           ///< smallest |v| bound [m/s]
+  static constexpr double kMaxSpeed = 3;             ///< largest |v| bound [m/s]
+  static constexpr double kMinTurnRate = 0.3;        ///< smallest |ω| bound [rad/s]
+  static constexpr double kMaxTurnRate = 6;          ///< largest |ω| bound [rad/s]
+  static constexpr double kMinAcceleration = 0.2;    ///< smallest F/m [m/s²] and N/I [rad/s²]
+  static constexpr double kMaxAcceleration = 10;     ///< largest F/m [m/s²] and N/I [rad/s²]
+  static constexpr double kMinPeriod = 0.001;        ///< shortest control period T [s]
+  static constexpr double kMaxPeriod = 0.1;          ///< longest control period T [s]
+  static constexpr double kMaxPositionNoise = 0.05;  ///< largest σ of measured x, y [m]
 };
 
 namespace detail {
@@ -76,6 +87,12 @@ void require_tunable_speeds(const char* speed_field, const Scalar& speed, const 
                  Scalar(TunerRange::kMaxPeriod), "is outside the tuner's range 0.001..0.1 s");
 }
 
+template <typename Scalar>
+void require_tunable_noise(const char* field, const Scalar& noise) {
+  require_within(field, noise, Scalar(0), Scalar(TunerRange::kMaxPositionNoise),
+                 "is outside the tuner's range 0..0.05 m");
+}
+
 }  // namespace detail
 
 /// @brief The sampling bound on the gains: k T ≤ kMaxGainPeriod for every rate k of the loop
@@ -83,13 +100,29 @@ void require_tunable_speeds(const char* speed_field, const Scalar& speed, const 
 /// by at most half its error, with a one-period delay as well.
 inline constexpr double kMaxGainPeriod = 0.5;
 
+/// @brief The smallest noise floor r_f with which law (6)'s floored term keeps the sampled loop
+/// mean-square stable about the goal, with margin, under position noise @p sigma [m] at period
+/// @p period [s]: √(2 k2 σ3 √(T / (2 k1))), σ3 = 2 σ (section 10, "Noise and the period").
+/// @param gains k1 and k2 of the floored law (6)
+/// @param sigma σ of the measured x and y [m]
+/// @param period the control period T [s]
+template <typename Scalar>
+Scalar noise_floor_for(const FlooredInvariantGains<Scalar>& gains, const Scalar& sigma,
+                       const Scalar& period) {
+  using std::sqrt;
+  const Scalar sigma3 = Scalar(2) * sigma;
+  return sqrt(Scalar(2) * gains.k2 * sigma3 * sqrt(period / (Scalar(2) * gains.k1)));
+}
+
 /// @brief The practical kinematic controller's parameters for @p robot.
 ///
 /// k1 = min(max(ω_max, v_max / 1 m), kMaxGainPeriod / (3 T)): a heading error of 1 rad asks for
 /// the full turn rate and a position error of 1 m for the full speed; k2 = 3 k1 (> 2 k1: bounded
 /// turning, > k1: Prop. 3.2's invariance); escape rate k2; η̄ = 4, η_e = 2, h = 2 (η̄ trades the
 /// escape's detour against the time law (6) needs to bring |η| down; section 10, "Tuning"); noise
-/// floor 0.1, floor push η_f = 1; turning first with L = v_max / ω_max; the bounds are the robot's.
+/// floor r_f = max(0.1, √(2 k2 σ3 √(T / (2 k1)))) with σ3 = 2 σ the noise in x3 (section 10,
+/// "Noise and the period": the loop about the goal is then mean-square stable with margin),
+/// floor push η_f = 1; turning first with L = v_max / ω_max; the bounds are the robot's.
 /// @throws InvalidParameter naming the first invalid field of @p robot, or the first outside
 /// TunerRange.
 template <typename Scalar>
@@ -100,6 +133,7 @@ PracticalKinematicParams<Scalar> tune_practical(const KinematicRobot<Scalar>& ro
   detail::require_tunable_speeds("KinematicRobot::max_speed", robot.max_speed,
                                  "KinematicRobot::max_turn_rate", robot.max_turn_rate,
                                  "KinematicRobot::control_period", robot.control_period);
+  detail::require_tunable_noise("KinematicRobot::position_noise", robot.position_noise);
   PracticalKinematicParams<Scalar> p;  // η̄, η_e, h, a_max and r_f: the defaults
   // A heading error of 1 rad asks for at least the full turn rate and a position error of 1 m
   // for at least the full speed (x1 is in rad, x2 in m): neither bound is left idle.
@@ -107,6 +141,9 @@ PracticalKinematicParams<Scalar> tune_practical(const KinematicRobot<Scalar>& ro
                         Scalar(kMaxGainPeriod) / (Scalar(3) * robot.control_period));
   p.invariant.k1 = k1;
   p.invariant.k2 = Scalar(3) * k1;
+  p.invariant.noise_floor =
+      max(p.invariant.noise_floor,
+          noise_floor_for(p.invariant, robot.position_noise, robot.control_period));
   p.singularity.rate = Scalar(3) * k1;
   p.singularity.turn_length = robot.max_speed / robot.max_turn_rate;
   p.max_speed = robot.max_speed;
@@ -129,6 +166,7 @@ PracticalDynamicParams<Scalar> tune_practical(const DynamicRobot<Scalar>& robot)
   detail::require_tunable_speeds("DynamicRobot::max_speed", robot.max_speed,
                                  "DynamicRobot::max_turn_rate", robot.max_turn_rate,
                                  "DynamicRobot::control_period", robot.control_period);
+  detail::require_tunable_noise("DynamicRobot::position_noise", robot.position_noise);
   const auto lo = Scalar(TunerRange::kMinAcceleration), hi = Scalar(TunerRange::kMaxAcceleration);
   if (!(robot.max_force >= lo * robot.model.mass && robot.max_force <= hi * robot.model.mass)) {
     throw InvalidParameter("DynamicRobot::max_force", detail::format_value(robot.max_force),
@@ -146,6 +184,7 @@ PracticalDynamicParams<Scalar> tune_practical(const DynamicRobot<Scalar>& robot)
   reference.max_speed = robot.max_speed;
   reference.max_turn_rate = robot.max_turn_rate;
   reference.control_period = robot.control_period;
+  reference.position_noise = robot.position_noise;
   p.kinematic = tune_practical(reference);
   p.model = robot.model;
   const Scalar bandwidth =
@@ -155,6 +194,24 @@ PracticalDynamicParams<Scalar> tune_practical(const DynamicRobot<Scalar>& robot)
   p.max_force = robot.max_force;
   p.max_torque = robot.max_torque;
   p.validate();
+  return p;
+}
+
+/// @brief The ControlLoop parameters the practical mode is run with: stop at the goal (braking
+/// on a dynamic robot) once the latest measurement and the mean of the last 3 are within 1 cm and
+/// 1°, and, on a dynamic robot, |v| ≤ 0.03 m/s and |ω| ≤ 0.03 rad/s.
+///
+/// The speed bounds are what measurement noise leaves: noise in the pose is noise in the
+/// reference, and 0.01 m/s is below what 1 cm / 1° noise makes the tracked speed jitter by at
+/// 20 Hz, so the stop would wait for luck while the robot wanders. Braking from 0.03 m/s at half
+/// the smallest F/m the tuner accepts (0.2 m/s²) takes 4.5 mm (from 0.03 rad/s: 0.26°).
+template <typename Scalar>
+ControlLoopParams<Scalar> practical_loop_params() {
+  ControlLoopParams<Scalar> p;
+  p.stop_at_goal = true;
+  p.settle_updates = 3;
+  p.tolerance.speed = Scalar(0.03);
+  p.tolerance.turn_rate = Scalar(0.03);
   return p;
 }
 

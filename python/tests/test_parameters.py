@@ -119,3 +119,19 @@ def test_tuner_keeps_every_rate_within_half_a_period():
     # The practical defaults are the tuner's output for the default robots.
     assert uc.tune_practical(uc.KinematicRobot()) == uc.PracticalKinematicParams()
     assert uc.tune_practical(uc.DynamicRobot()) == uc.PracticalDynamicParams()
+
+
+def test_tuner_raises_the_noise_floor_with_the_position_noise():
+    # r_f = max(0.1, sqrt(2 k2 (2 sigma) sqrt(T / (2 k1)))): k1 = 2, k2 = 6 for the default robot.
+    robot = uc.KinematicRobot(control_period=0.05, position_noise=0.01)
+    expected = math.sqrt(2 * 6 * 0.02 * math.sqrt(0.05 / 4))
+    assert uc.tune_practical(robot).invariant.noise_floor == pytest.approx(expected, rel=1e-12)
+    assert uc.tune_practical(uc.KinematicRobot(control_period=0.05)).invariant.noise_floor == 0.1
+    with pytest.raises(uc.InvalidParameter, match="KinematicRobot::position_noise"):
+        uc.tune_practical(uc.KinematicRobot(position_noise=0.2))
+
+
+def test_practical_loop_params_stop_on_the_window_mean():
+    p = uc.practical_loop_params()
+    assert p.stop_at_goal and p.settle_updates == 3
+    assert p.tolerance.speed == 0.03 and p.tolerance.turn_rate == 0.03
