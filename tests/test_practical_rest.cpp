@@ -390,3 +390,71 @@ TEST_CASE("practical mode reaches far starts on seeded robots from the range",
     CHECK(winding <= 1.0);
   }
 }
+
+TEST_CASE("escape law is its documented rule on a grid of states", "[practical][rest]") {
+  // The rule (practical_laws.hpp, section 10), evaluated here from the law's public parts: turn
+  // first (u = k_e Δ (1, −z3)) iff Δ ≠ 0 and |Δ| L < exit distance + L |p1 − x1|; else
+  // ṙ = u·x̂ = k_e (ρ − r) and ẋ3 = x1 u2 − x2 u1 = k_e (x1 p2 − x2 p1), or u = k_e p on D∞.
+  EscapeGainsd g;
+  g.rate = 3.5;
+  g.eta_exit = 1.7;
+  g.max_heading_change = 1.2;
+  g.turn_length = 0.6;
+  long turned = 0, plain = 0;
+  const std::vector<double> x1s = {-3.0, -1.1, -0.2, 0.0, 0.4, 2.5},
+                            x2s = {-4.0, -0.7, 0.0, 0.3, 1.9},
+                            x3s = {-9.0, -2.2, -0.05, 0.6, 3.1, 12.0};
+  for (double x1 : x1s) {
+    for (double x2 : x2s) {
+      for (double x3 : x3s) {
+        const IntegratorStated x(x1, x2, x3);
+        INFO("x = " << x.transpose());
+        const IntegratorInputd u = EscapeLawd::evaluate(g, x);
+        const Eigen::Vector2d p = EscapeLawd::exit_point(g, x);
+        const double delta = EscapeLawd::turn_to_line(g, x);
+        const bool turn_first =
+            delta != 0 && std::abs(delta) * g.turn_length <
+                              EscapeLawd::exit_distance(g, x) + g.turn_length * std::abs(p[0] - x1);
+        if (turn_first) {
+          ++turned;
+          const double z3 = (x1 * x2 - x3) / 2;
+          CHECK(u[0] == Approx(g.rate * delta).epsilon(1e-12));
+          CHECK(u[1] == Approx(-z3 * g.rate * delta).epsilon(1e-12));
+          continue;
+        }
+        ++plain;
+        const double r = std::hypot(x1, x2);
+        if (r == 0) {
+          CHECK(u[0] == Approx(g.rate * p[0]).epsilon(1e-12));
+          CHECK(u[1] == Approx(g.rate * p[1]).epsilon(1e-12));
+          continue;
+        }
+        const double rho = std::hypot(p[0], p[1]);
+        CHECK((x1 * u[0] + x2 * u[1]) / r ==
+              Approx(g.rate * (rho - r)).epsilon(1e-9).margin(1e-12));
+        CHECK(x1 * u[1] - x2 * u[0] ==
+              Approx(g.rate * (x1 * p[1] - x2 * p[0])).epsilon(1e-9).margin(1e-12));
+      }
+    }
+  }
+  // Both branches are exercised.
+  CHECK(turned >= 10);
+  CHECK(plain >= 10);
+
+  // Δ's tie: the goal straight beside the robot (pose (0, −2, 0): the lines are ±π/2 away) is
+  // broken towards facing the goal, the first of the two lines.
+  const IntegratorStated beside = to_integrator(Posed(0, -2, 0));
+  const double towards_goal = std::atan2(2.0, 0.0);  // the bearing of the goal from (0, −2)
+  CHECK(EscapeLawd::turn_to_line(g, beside) == Approx(towards_goal).epsilon(1e-12));
+}
+
+TEST_CASE("floored switch is inclusive at the threshold", "[practical][rest]") {
+  // |x3| = η̄ √(r² + r_f²) exactly (all values exact in binary): the escape, as for the paper's
+  // switch (|η| ≥ η̄ selects law (7)); just below it, law (6).
+  CHECK(select_law_floored(IntegratorStated(0.0, 0.0, 2.0), 4.0, 0.5) == Law::kSingularity);
+  CHECK(select_law_floored(IntegratorStated(0.0, 0.0, -2.0), 4.0, 0.5) == Law::kSingularity);
+  CHECK(select_law_floored(IntegratorStated(0.0, 0.0, 1.9999), 4.0, 0.5) == Law::kInvariant);
+  CHECK(select_law_floored(IntegratorStated(0.3, 0.4, 4.0 * std::sqrt(0.5)), 4.0, 0.5) ==
+        Law::kSingularity);
+  CHECK(select_law_floored(IntegratorStated(0.0, 0.0, 0.0), 4.0, 0.0) == Law::kInvariant);
+}

@@ -26,6 +26,9 @@ OPERATORS = (
     "drop-term",    # a + b -> a, a - b -> a
     "drop-factor",  # a * b -> a
     "drop-stmt",    # a one-line statement removed
+    "subst-member", # .field -> .sibling: another field of the same type in the same struct
+    "subst-local",  # a local -> the nearest other local of the same type in scope
+    "latch-drop",   # m_ = m_ || e -> m_ = e; !m_ && e -> e; a multi-line m_ = ...; removed
 )
 
 
@@ -262,22 +265,163 @@ def _line_mutations(masked_line, prev_code_line):
     return out
 
 
-def generate(path, text, operators=OPERATORS):
-    """All mutants of one file's text, in file order."""
+_SCALAR_TYPES = r"(?:Scalar|bool|int|long|double|float|std::size_t)"
+_FIELD = re.compile(r"^\s*(?:static constexpr |const )?(" + _SCALAR_TYPES +
+                    r") (\w+)(?: = [^;]*| \{[^;]*\}|\{[^;]*\})?;\s*$")
+_TYPE_OPEN = re.compile(r"^(?:struct|class) (\w+)\b[^;]*\{\s*$")
+_LOCAL = re.compile(r"^\s*(?:const )?(" + _SCALAR_TYPES + r") (\w+)(?: = |\()")
+
+
+def sibling_fields(texts):
+    """{field: [siblings]}: for each data member of a struct or class (of a scalar, bool or
+    integer type), the other members of the same type in every type that declares it (only
+    those shared by all of them, so a substitution compiles whichever type the access is on),
+    in declaration order starting after the field itself."""
+    groups = []  # (type name, member type, [fields in order])
+    for text in texts:
+        masked = mask(text)
+        stack = []  # [type name or None, brace depth at which its members are]
+        depth = 0
+        current = {}
+        for line in masked.split("\n"):
+            opened = _TYPE_OPEN.match(line.strip())
+            if opened and stack is not None:
+                stack.append((opened.group(1), depth + 1))
+            if stack and depth == stack[-1][1]:
+                f = _FIELD.match(line)
+                if f and "(" not in line.split("=")[0]:
+                    key = (stack[-1][0], f.group(1))
+                    current.setdefault(key, []).append(f.group(2))
+            depth += line.count("{") - line.count("}")
+            while stack and depth < stack[-1][1]:
+                name, _ = stack.pop()
+                for (type_name, member_type), fields in list(current.items()):
+                    if type_name == name:
+                        groups.append((type_name, member_type, fields))
+                        del current[(type_name, member_type)]
+    options = {}
+    for _, _, fields in groups:
+        for i, f in enumerate(fields):
+            others = fields[i + 1:] + fields[:i]
+            options.setdefault(f, []).append(others)
+    out = {}
+    for f, lists in options.items():
+        shared = [g for g in lists[0] if all(g in other for other in lists[1:])]
+        if shared:
+            out[f] = shared
+    return out
+
+
+def _member_mutations(masked_line, siblings, own):
+    """Accesses (a.f, a->f) take their siblings from every header; bare members (f_, in the
+    class's own code) from this file's types only."""
+    out = []
+    for m in re.finditer(r"(?:(?<=\.)|(?<=->)|(?<![\w.>:]))([A-Za-z_]\w*)\b(?!\s*\()",
+                         masked_line):
+        name = m.group(1)
+        before = masked_line[:m.start(1)]
+        is_access = before.endswith((".", "->"))
+        table = siblings if is_access else own
+        if name not in table:
+            continue
+        if not is_access and not name.endswith("_"):
+            continue  # a bare name is a member only in the class's own code (trailing _)
+        if not is_access and re.search(r"(?:" + _SCALAR_TYPES + r")\s*$", before):
+            continue  # its declaration
+        out.append((m.start(1), m.end(1), table[name][0], "subst-member"))
+    return out
+
+
+def _local_mutations(masked_lines):
+    """{line index: [(start, end, replacement, "subst-local")]} over a file's masked lines: each
+    read of a local is replaced by the most recently declared other local of the same type in
+    scope. Locals are those declared in a code block (a brace opened on a line with a ")":
+    a function, a lambda, an if or a loop), not a type's fields."""
+    out = {}
+    scopes = [(False, [])]  # per open brace: (is code, [(name, type)] declared in it)
+    for index, line in enumerate(masked_lines):
+        declared = _LOCAL.match(line)
+        if declared and declared.group(0).endswith("(") and not line.rstrip().endswith(";"):
+            declared = None  # a function's declaration, not a direct-initialised local
+        in_code = scopes[-1][0]
+        in_scope = [d for code, scope in scopes if code for d in scope]
+        if in_code and not _SKIP_LINE.match(line):
+            for m in re.finditer(r"(?<![\w.>:])([A-Za-z_]\w*)\b(?!\s*\()", line):
+                name = m.group(1)
+                if declared and m.start(1) == declared.start(2):
+                    continue
+                types = [t for n, t in in_scope if n == name]
+                if not types:
+                    continue
+                if re.match(r"\s*(=[^=]|[-+*/]=)", line[m.end(1):]):
+                    continue  # assigned, not read
+                others = [n for n, t in reversed(in_scope) if t == types[-1] and n != name]
+                if others:
+                    out.setdefault(index, []).append(
+                        (m.start(1), m.end(1), others[0], "subst-local"))
+            if declared:
+                scopes[-1][1].append((declared.group(2), declared.group(1)))
+        for i, c in enumerate(line):
+            if c == "{":
+                scopes.append((")" in line[:i] or (in_code and not line[:i].strip()), []))
+            elif c == "}" and len(scopes) > 1:
+                scopes.pop()
+    return out
+
+
+def _latch_mutations(masked_line, next_lines):
+    out = []
+    # m_ = m_ || e  ->  m_ = e: the latch forgets
+    for m in re.finditer(r"\b(\w+_) = (\1 \|\| )", masked_line):
+        out.append((m.start(2), m.end(2), "", "latch-drop"))
+    # !m_ && e -> e, e && !m_ -> e: the guard that keeps a latched state is dropped
+    for m in re.finditer(r"!\w+_ && ", masked_line):
+        out.append((m.start(), m.end(), "", "latch-drop"))
+    for m in re.finditer(r" && !\w+_\b(?!\s*\()", masked_line):
+        out.append((m.start(), m.end(), "", "latch-drop"))
+    # an assignment to a member that continues on the next lines: removed whole
+    stripped = masked_line.strip()
+    a = re.match(r"^\w+_ (?:[-+*/|&]?=) ", stripped)
+    if a and not stripped.endswith(";"):
+        lead = len(masked_line) - len(masked_line.lstrip())
+        extra = 0
+        for nxt in next_lines:
+            extra += len(nxt) + 1
+            if nxt.rstrip().endswith(";"):
+                out.append((lead, len(masked_line) + extra, "", "latch-drop"))
+                break
+            if nxt.rstrip().endswith(("{", "}")):
+                break
+    return out
+
+
+def generate(path, text, operators=OPERATORS, siblings=None):
+    """All mutants of one file's text, in file order. @p siblings: sibling_fields() of the
+    files whose types this one uses (default: this file's own)."""
+    own = sibling_fields([text])
+    if siblings is None:
+        siblings = own
     masked = mask(text)
+    masked_lines = masked.split("\n")
+    locals_by_line = _local_mutations(masked_lines) if "subst-local" in operators else {}
     mutants = []
     offset = 0
     seen_lines = {}
     prev_code = None
     original_lines = text.split("\n")
-    for number, masked_line in enumerate(masked.split("\n"), start=1):
+    for number, masked_line in enumerate(masked_lines, start=1):
         original = original_lines[number - 1]
         key = original.strip()
         occurrence = seen_lines.get(key, 0)
         seen_lines[key] = occurrence + 1
         digest = hashlib.sha1(key.encode()).hexdigest()[:10]
         lead = len(original) - len(original.lstrip())
-        for s, e, rep, op in sorted(set(_line_mutations(masked_line, prev_code))):
+        found = _line_mutations(masked_line, prev_code)
+        if not _SKIP_LINE.match(masked_line):
+            found += _member_mutations(masked_line, siblings, own)
+            found += locals_by_line.get(number - 1, [])
+            found += _latch_mutations(masked_line, masked_lines[number:number + 6])
+        for s, e, rep, op in sorted(set(found)):
             if op not in operators:
                 continue
             ident = f"{path}:{digest}:{occurrence}:{op}:{s - lead}:{e - s}"

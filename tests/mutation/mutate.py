@@ -7,7 +7,8 @@
 
 It generates one-token mutants of include/unicycle_control/**/*.hpp (mutants.py: operator and
 comparison swaps, sign flips, dropped terms, factors and statements, constant changes, swapped
-arguments), and for each one rebuilds and runs the tests that can see it:
+arguments; a field or a local replaced by a sibling of the same type, a latch that forgets),
+and for each one rebuilds and runs the tests that can see it:
 
 - a test unit is one test source file linked alone with the Catch2 main (the fuzz-corpus replay
   and the RapidCheck properties are units too); a unit sees a mutant when its source includes
@@ -74,17 +75,20 @@ def load_equivalents(path):
 
 
 def all_mutants(pattern):
-    found = []
+    texts = {}
     for dirpath, _, files in os.walk(os.path.join(INCLUDE, "unicycle_control")):
         for name in sorted(files):
-            if not name.endswith(".hpp"):
-                continue
-            rel = os.path.relpath(os.path.join(dirpath, name), ROOT)
-            if pattern and not fnmatch.fnmatch(rel, pattern):
-                continue
-            with open(os.path.join(ROOT, rel), encoding="utf-8") as f:
-                text = f.read()
-            found.extend(mutgen.generate(rel, text))
+            if name.endswith(".hpp"):
+                rel = os.path.relpath(os.path.join(dirpath, name), ROOT)
+                with open(os.path.join(ROOT, rel), encoding="utf-8") as f:
+                    texts[rel] = f.read()
+    # A field's siblings come from every header: code reads the parameter structs of others.
+    siblings = mutgen.sibling_fields(texts[rel] for rel in sorted(texts))
+    found = []
+    for rel in sorted(texts):
+        if pattern and not fnmatch.fnmatch(rel, pattern):
+            continue
+        found.extend(mutgen.generate(rel, texts[rel], siblings=siblings))
     found.sort(key=lambda m: (m.path, m.start, m.end, m.operator, m.replacement))
     return found
 

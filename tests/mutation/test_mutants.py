@@ -66,5 +66,59 @@ class GeneratorTest(unittest.TestCase):
         self.assertEqual(len(first), len(mutants.generate("x.hpp", code)))
 
 
+    def test_a_field_is_replaced_by_a_sibling_of_its_type_and_struct(self):
+        params = ("struct P {\n  Scalar speed_bandwidth = Scalar(1);\n"
+                  "  Scalar turn_bandwidth = Scalar(2);\n  bool flag = false;\n"
+                  "  int count = 3;\n};\n")
+        use = "Scalar f(const P& p) {\n  return p.speed_bandwidth * g(p.count);\n}\n"
+        siblings = mutants.sibling_fields([params])
+        self.assertEqual(siblings, {"speed_bandwidth": ["turn_bandwidth"],
+                                    "turn_bandwidth": ["speed_bandwidth"]})
+        found = [m.apply(use) for m in mutants.generate("u.hpp", use, siblings=siblings)
+                 if m.operator == "subst-member"]
+        self.assertEqual(found, [use.replace("p.speed_bandwidth", "p.turn_bandwidth")])
+
+    def test_a_field_shared_by_two_types_takes_only_siblings_both_have(self):
+        a = "struct A {\n  Scalar max_force = 1;\n  Scalar max_torque = 2;\n  Scalar m = 3;\n};\n"
+        b = "struct B {\n  Scalar max_force = 1;\n  Scalar max_torque = 2;\n};\n"
+        self.assertEqual(mutants.sibling_fields([a, b])["max_force"], ["max_torque"])
+        # m is A's alone: its siblings are A's.
+        self.assertEqual(mutants.sibling_fields([a, b])["m"], ["max_force", "max_torque"])
+        c = "struct C {\n  Scalar max_force = 1;\n  Scalar mass = 2;\n};\n"
+        self.assertNotIn("max_force", mutants.sibling_fields([b, c]))  # no sibling in both
+
+    def test_a_bare_member_is_replaced_only_by_one_of_its_own_class(self):
+        code = ("class L {\n public:\n  void f() {\n    reached_ = tripped_;\n    h_.g();\n"
+                "  }\n private:\n  bool reached_ = false;\n  bool tripped_ = false;\n"
+                "  Unwrapper h_;\n};\n")
+        found = sorted(m.mutated_line(code) for m in mutants.generate("l.hpp", code)
+                       if m.operator == "subst-member")
+        self.assertEqual(found, ["reached_ = reached_;", "tripped_ = tripped_;"])
+
+    def test_a_local_read_is_replaced_by_the_nearest_other_local_of_its_type(self):
+        code = ("Scalar f(Scalar x) {\n  const Scalar a = x * 2;\n  const int n = 3;\n"
+                "  const Scalar b = a + x;\n  return b - a;\n}\n")
+        found = sorted(m.mutated_line(code) for m in mutants.generate("f.hpp", code)
+                       if m.operator == "subst-local")
+        # a's read on b's line: no other Scalar local before it; in the return, b <-> a.
+        self.assertEqual(found, ["return a - a;", "return b - b;"])
+
+    def test_fields_of_a_type_are_not_locals(self):
+        code = ("struct P {\n  Scalar a = 1;\n  Scalar b = 2;\n  void validate() const {\n"
+                "    check(a);\n  }\n};\n")
+        self.assertEqual([m for m in mutants.generate("p.hpp", code)
+                          if m.operator == "subst-local"], [])
+
+    def test_a_latch_that_forgets_and_a_guard_dropped(self):
+        code = ("void f() {\n  reached_ = reached_ || inside;\n"
+                "  if (!latched_ && ok) latched_ = g();\n  tripped_ = a ||\n             b;\n}\n")
+        found = {m.apply(code) for m in mutants.generate("x.hpp", code)
+                 if m.operator == "latch-drop"}
+        self.assertEqual(found, {
+            code.replace("tripped_ = a ||\n             b;", ""),
+            code.replace("reached_ || inside", "inside"),
+            code.replace("!latched_ && ok", "ok")})
+
+
 if __name__ == "__main__":
     unittest.main()
