@@ -4,7 +4,7 @@
      headers and the unicycle_control CMake config; its version is version.hpp's (ctest checks). -->
 <package format="3">
   <name>unicycle_control</name>
-  <version>0.1.0</version>
+  <version>0.2.0</version>
   <description>Header-only C++17 unicycle controllers after DeVon and Bretl (IROS 2007): kinematic
     and dynamic models, the nonholonomic integrator transforms, the invariant-manifold and
     singularity controllers with the eta switch, a practical mode for limited sampled robots, RK4

@@ -26,7 +26,8 @@ add_executable(unicycle_control_tests
   test_practical.cpp
   test_practical_rest.cpp
   test_slips.cpp
-  test_loop_parts.cpp)
+  test_loop_parts.cpp
+  test_autodiff.cpp)
 target_link_libraries(unicycle_control_tests PRIVATE
   unicycle_control::unicycle_control unicycle_control_catch_main unicycle_control_dev_options)
 catch_discover_tests(unicycle_control_tests EXTRA_ARGS --warn NoTests)
@@ -155,7 +156,18 @@ add_test(NAME consumer_find_package
     --test-command consumer)
 set_tests_properties(consumer_find_package PROPERTIES
   FIXTURES_REQUIRED staged_install
-  PASS_REGULAR_EXPRESSION "unicycle_control 0\\.1\\.0: parked with 1 switch")
+  PASS_REGULAR_EXPRESSION "unicycle_control ${PROJECT_VERSION}: parked with 1 switch")
+# 0.x minor versions may break the API (CHANGELOG.md): a request for an older minor is refused.
+math(EXPR older_minor "${PROJECT_VERSION_MINOR} - 1")
+add_test(NAME consumer_refuses_older_minor
+  COMMAND ${CMAKE_CTEST_COMMAND}
+    --build-and-test ${CMAKE_CURRENT_SOURCE_DIR}/consumer ${CMAKE_CURRENT_BINARY_DIR}/consumer_old
+    --build-generator ${CMAKE_GENERATOR}
+    --build-options -DCMAKE_PREFIX_PATH=${staging} -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}
+      -DUNICYCLE_CONTROL_REQUEST=${PROJECT_VERSION_MAJOR}.${older_minor})
+set_tests_properties(consumer_refuses_older_minor PROPERTIES
+  FIXTURES_REQUIRED staged_install
+  PASS_REGULAR_EXPRESSION "compatible with requested version")
 # The Debian package (`cpack -G DEB`), unpacked, and the consumer built against it; lintian.
 find_program(UNICYCLE_CONTROL_DPKG_DEB dpkg-deb)
 if(UNICYCLE_CONTROL_DPKG_DEB AND Python3_FOUND)

@@ -41,13 +41,24 @@ TEST_CASE("goal latch with one update is the latest measurement within tolerance
   CHECK_FALSE(latch.update(Posed(5, 5, 1)));
 }
 
-TEST_CASE("goal latch needs the latest and the window mean within and a full window", "[parts]") {
+TEST_CASE("goal latch needs the latest and the window mean within", "[parts]") {
   GoalLatch<Posed> latch(GoalTolerance<double>{}, 3);
-  // Two updates within: the window is not full yet.
-  CHECK_FALSE(latch.update(Posed(0.002, 0, 0)));
-  CHECK_FALSE(latch.update(Posed(0.002, 0, 0)));
-  // The third: mean x = (0.002 + 0.002 + 0.005) / 3 = 0.003, within.
-  CHECK(latch.update(Posed(0.005, 0, 0)));
+  // A start within the tolerance latches at once: the window is what there is.
+  CHECK(latch.update(Posed(0.0099, 0, 0)));
+  // Before the window fills its mean is over the updates since reset: 0.03 then 0.0 (mean 0.015)
+  // is out, then -0.009 (mean 0.007) is in.
+  latch.reset();
+  CHECK_FALSE(latch.update(Posed(0.03, 0, 0)));
+  CHECK_FALSE(latch.update(Posed(0.0, 0, 0)));
+  CHECK(latch.update(Posed(-0.009, 0, 0)));
+  // A full window slides: (0.05, 0.04, 0.0) has mean 0.03; then (0.04, 0.0, 0.0) 0.0133; then
+  // (0.0, 0.0, 0.001): 0.00033, in.
+  latch.reset();
+  latch.update(Posed(0.05, 0, 0));
+  latch.update(Posed(0.04, 0, 0));
+  CHECK_FALSE(latch.update(Posed(0.0, 0, 0)));
+  CHECK_FALSE(latch.update(Posed(0.0, 0, 0)));
+  CHECK(latch.update(Posed(0.001, 0, 0)));
 
   // Noise-like: 0.03 then two at 0.0 and -0.009 m: mean 0.007 within, latest within: latched,
   // although the first measurement alone was three tolerances out.
@@ -64,10 +75,10 @@ TEST_CASE("goal latch needs the latest and the window mean within and a full win
   // The window slides: 0.03 leaves, (0.03, 0, 0) -> mean 0.01, on the bound (inclusive).
   CHECK(latch.update(Posed(0.0, 0, 0)));
 
-  // The mean in (0, 0, 0.012: mean 0.004) but the latest out: not latched.
+  // The mean in ((-0.03, 0, 0.012): mean -0.006) but the latest out: not latched.
   latch.reset();
-  latch.update(Posed(0, 0, 0));
-  latch.update(Posed(0, 0, 0));
+  CHECK_FALSE(latch.update(Posed(-0.03, 0, 0)));
+  CHECK_FALSE(latch.update(Posed(0, 0, 0)));  // in, but the mean -0.015 is out
   CHECK_FALSE(latch.update(Posed(0.012, 0, 0)));
 
   // Headings are continuous in the loop, so the mean of -0.5 and +0.5 degree about 2 pi is the
@@ -90,9 +101,9 @@ TEST_CASE("goal latch averages speeds on a dynamic state", "[parts]") {
   latch.update(a);
   CHECK(latch.update(b));
   latch.reset();
-  b << 0, 0, 0, 0.0, 0.0;
-  a << 0, 0, 0, 0.0, 0.022;  // latest omega out
-  latch.update(b);
+  b << 0, 0, 0, -0.011, 0.0;  // v out
+  a << 0, 0, 0, 0.0, 0.011;   // omega out; the mean (-0.0055, 0.0055) in
+  CHECK_FALSE(latch.update(b));
   CHECK_FALSE(latch.update(a));
 }
 

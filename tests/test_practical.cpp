@@ -562,30 +562,27 @@ TEST_CASE("safety guard stops a run that a reversed actuator drives away", "[pra
                     Catch::Contains("ControlLoopParams::settle_updates = 0"));
 }
 
-TEST_CASE("settle updates latch the goal only after consecutive updates within tolerance",
+TEST_CASE("settle updates latch the goal on the mean of the last updates through the loop",
           "[practical]") {
   ControlLoopParamsd lp;
   lp.settle_updates = 3;
   ControlLoop<KinematicControllerd> loop(KinematicControllerParamsd{}, lp);
   const Posed in(0.001, 0, 0), out(0.5, 0, 0);
-  loop.update(0, in);
-  loop.update(0.01, in);
-  loop.update(0.02, out);
-  loop.update(0.03, in);
-  loop.update(0.04, in);
+  loop.update(0, out);
+  loop.update(0.01, out);
+  loop.update(0.02, in);  // window (0.5, 0.5, 0.001): mean 0.334 m
   CHECK_FALSE(loop.goal_reached());
-  loop.update(0.05, in);
+  loop.update(0.03, in);  // (0.5, 0.001, 0.001): 0.167 m
+  CHECK_FALSE(loop.goal_reached());
+  loop.update(0.04, in);  // all three in
   CHECK(loop.goal_reached());
-  // reset() forgets the count too: two updates within, a reset, one more is not three.
+  // reset() forgets the window: two updates out, a reset, then one in latches at once.
   loop.reset();
-  loop.update(0, in);
-  loop.update(0.01, in);
+  loop.update(0, out);
+  loop.update(0.01, out);
   loop.reset();
-  loop.update(0.02, in);
   CHECK_FALSE(loop.goal_reached());
-  loop.update(0.03, in);
-  CHECK_FALSE(loop.goal_reached());  // two since the reset
-  loop.update(0.04, in);
+  loop.update(0.02, in);
   CHECK(loop.goal_reached());
 }
 

@@ -69,7 +69,7 @@ class ControlLoop {
   using State = typename Controller::State;
   /// @brief The input (command) type.
   using Input = typename Controller::Input;
-  /// @brief The scalar type (float, double or a custom one).
+  /// @brief The scalar type (float or double).
   using Scalar = typename State::Scalar;
   /// @brief The input bounds a ControlLoop may apply.
   using Limits = typename Controller::Limits;

@@ -38,7 +38,7 @@ template <typename ScalarType>
 struct DynamicControllerSpec
     : PaperSpecDefaults<ScalarType, DynamicState<ScalarType>, Wrench<ScalarType>,
                         DynamicControllerParams<ScalarType>> {
-  /// @brief The scalar type (float, double or a custom one).
+  /// @brief The scalar type (float or double).
   using Scalar = ScalarType;
   /// @brief The state type.
   using State = DynamicState<Scalar>;

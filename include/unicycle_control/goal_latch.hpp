@@ -52,8 +52,13 @@ struct GoalTolerance {
 inline constexpr int kMaxSettleUpdates = 64;
 
 /// @brief Latches "goal reached" at the first update where the latest measured state and the
-/// mean of the last `settle_updates` measured states (all relative to the goal, heading followed
-/// continuously) are within the tolerance; stays latched until reset().
+/// mean of the last `settle_updates` measured states (fewer in the first updates after reset():
+/// all there are; all relative to the goal, heading followed continuously) are within the
+/// tolerance; stays latched until reset().
+///
+/// A start within the tolerance latches at the first update, before the controller has moved
+/// the robot: waiting for a full window there let the controller's first moves carry a robot
+/// that started 9.9 mm from the goal out to 10.2 mm before the stop.
 ///
 /// With 1 update this is "the latest measurement is within tolerance". With N, measurement noise
 /// of σ per coordinate is σ / √N in the mean, so a robot truly at the goal is recognised within
@@ -93,10 +98,10 @@ class GoalLatch {
     next_ = (next_ + 1) % settle_updates_;
     if (count_ < settle_updates_) ++count_;
     within_ = tolerance_.contains(relative);
-    if (!latched_ && within_ && count_ == settle_updates_) {
+    if (!latched_ && within_) {
       State mean = State::Zero();
-      for (int i = 0; i < settle_updates_; ++i) mean += window_[static_cast<std::size_t>(i)];
-      mean /= Scalar(settle_updates_);
+      for (int i = 0; i < count_; ++i) mean += window_[static_cast<std::size_t>(i)];
+      mean /= Scalar(count_);
       latched_ = tolerance_.contains(mean);
     }
     return latched_;
@@ -120,7 +125,7 @@ class GoalLatch {
   int settle_updates_;
   std::array<State, kMaxSettleUpdates> window_{};
   int next_ = 0;   // where the next state goes
-  int count_ = 0;  // states in the window, up to settle_updates_
+  int count_ = 0;  // states in the window: since reset(), up to settle_updates_
   bool latched_ = false;
   bool within_ = false;
 };

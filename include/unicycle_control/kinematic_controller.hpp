@@ -34,7 +34,7 @@ template <typename ScalarType>
 struct KinematicControllerSpec
     : PaperSpecDefaults<ScalarType, Pose<ScalarType>, Velocity<ScalarType>,
                         KinematicControllerParams<ScalarType>> {
-  /// @brief The scalar type (float, double or a custom one).
+  /// @brief The scalar type (float or double).
   using Scalar = ScalarType;
   /// @brief The state type.
   using State = Pose<Scalar>;

@@ -120,7 +120,7 @@ struct PracticalSpecCommon {
 template <typename ScalarType>
 struct PracticalKinematicControllerSpec
     : detail::PracticalSpecCommon<PracticalKinematicControllerSpec<ScalarType>, ScalarType> {
-  /// @brief The scalar type (float, double or a custom one).
+  /// @brief The scalar type (float or double).
   using Scalar = ScalarType;
   /// @brief The state type.
   using State = Pose<Scalar>;
@@ -207,7 +207,7 @@ struct PracticalDynamicParams {
 template <typename ScalarType>
 struct PracticalDynamicControllerSpec
     : detail::PracticalSpecCommon<PracticalDynamicControllerSpec<ScalarType>, ScalarType> {
-  /// @brief The scalar type (float, double or a custom one).
+  /// @brief The scalar type (float or double).
   using Scalar = ScalarType;
   /// @brief The state type.
   using State = DynamicState<Scalar>;

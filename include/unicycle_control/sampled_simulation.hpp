@@ -85,7 +85,7 @@ typename Model::State run_sampled(
   using State = typename Model::State;
   /// @brief The input (command) type.
   using Input = typename Model::Input;
-  /// @brief The scalar type (float, double or a custom one).
+  /// @brief The scalar type (float or double).
   using Scalar = typename State::Scalar;
   static_assert(std::is_same_v<State, typename Loop::State>,
                 "run_sampled: the loop must act on the model's state type");

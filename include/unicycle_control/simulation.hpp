@@ -37,7 +37,7 @@ struct SimulationOptions {
 /// @brief A recorded closed-loop run.
 template <typename State, typename Input>
 struct Trajectory {
-  /// @brief The scalar type (float, double or a custom one).
+  /// @brief The scalar type (float or double).
   using Scalar = typename State::Scalar;
   std::vector<Record<State, Input>> samples;  ///< in time order, samples.front().t = 0
 
@@ -117,7 +117,7 @@ typename Model::State run_continuous_steps(
   using State = typename Model::State;
   /// @brief The input (command) type.
   using Input = typename Model::Input;
-  /// @brief The scalar type (float, double or a custom one).
+  /// @brief The scalar type (float or double).
   using Scalar = typename State::Scalar;
   State state = initial;
   for (long k = 0; k < steps; ++k) {

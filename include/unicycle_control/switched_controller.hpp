@@ -68,7 +68,7 @@ template <typename ControllerSpec>
 class SwitchedController {
  public:
   using Spec = ControllerSpec;  ///< what this controller is for (see above)
-  /// @brief The scalar type (float, double or a custom one).
+  /// @brief The scalar type (float or double).
   using Scalar = typename Spec::Scalar;
   /// @brief The state type.
   using State = typename Spec::State;

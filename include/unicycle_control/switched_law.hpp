@@ -20,7 +20,7 @@ class SwitchedLaw {
   using State = typename InvariantLaw::State;
   /// @brief The input (command) type.
   using Input = typename InvariantLaw::Input;
-  /// @brief The scalar type (float, double or a custom one).
+  /// @brief The scalar type (float or double).
   using Scalar = typename State::Scalar;
   static_assert(std::is_same_v<State, typename SingularityLaw::State>,
                 "SwitchedLaw: both laws must act on the same state type");

@@ -43,7 +43,7 @@ template <typename ScalarType>
 struct TrackedKinematicControllerSpec
     : PaperSpecDefaults<ScalarType, DynamicState<ScalarType>, Wrench<ScalarType>,
                         VelocityTrackingParams<ScalarType>> {
-  /// @brief The scalar type (float, double or a custom one).
+  /// @brief The scalar type (float or double).
   using Scalar = ScalarType;
   /// @brief The state type.
   using State = DynamicState<Scalar>;

@@ -4,7 +4,7 @@
 #pragma once
 
 #define UNICYCLE_CONTROL_VERSION_MAJOR 0  ///< incompatible API changes
-#define UNICYCLE_CONTROL_VERSION_MINOR 1  ///< added functionality
+#define UNICYCLE_CONTROL_VERSION_MINOR 2  ///< added functionality
 #define UNICYCLE_CONTROL_VERSION_PATCH 0  ///< fixes
 /// @brief "MAJOR.MINOR.PATCH"
-#define UNICYCLE_CONTROL_VERSION_STRING "0.1.0"
+#define UNICYCLE_CONTROL_VERSION_STRING "0.2.0"

@@ -15,7 +15,7 @@ namespace unicycle_control::detail {
 ///
 /// For float and double the test reads the exponent bits, so it stays correct when the user
 /// compiles with -ffast-math (where std::isfinite may be folded to `true`). Other scalar types
-/// fall back to an ADL call of isfinite.
+/// (Eigen::AutoDiffScalar, which has no isfinite) use x − x == 0, false for ±Inf and NaN.
 template <typename Scalar>
 bool is_finite(const Scalar& value) noexcept {
   if constexpr (std::is_same_v<Scalar, double>) {
@@ -27,8 +27,8 @@ bool is_finite(const Scalar& value) noexcept {
     std::memcpy(&bits, &value, sizeof bits);
     return (bits & 0x7f800000U) != 0x7f800000U;
   } else {
-    using std::isfinite;
-    return isfinite(value);
+    const Scalar zero = value - value;
+    return zero == zero;
   }
 }
 
@@ -44,8 +44,7 @@ bool is_nan(const Scalar& value) noexcept {
     std::memcpy(&bits, &value, sizeof bits);
     return (bits & 0x7fffffffU) > 0x7f800000U;
   } else {
-    using std::isnan;
-    return isnan(value);
+    return value != value;  // NOLINT(misc-redundant-expression): true only for NaN
   }
 }
 

@@ -3,7 +3,7 @@
 <!-- A minimal package of a colcon workspace that uses unicycle_control as robot code would. -->
 <package format="3">
   <name>unicycle_control_consumer</name>
-  <version>0.1.0</version>
+  <version>0.2.0</version>
   <description>Parks a unicycle with unicycle_control, found through the workspace.</description>
   <maintainer email="unicycle-control@users.noreply.github.com">unicycle_control developers</maintainer>
   <license>MIT</license>
