@@ -126,12 +126,14 @@ add_test(NAME headers_compile_alone
 # consumer's warnings; distinct quantities that must not convert; every template's d/f aliases.
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_FOUND)
-  foreach(check IN ITEMS include-only strict type-errors aliases)
+  foreach(check IN ITEMS include-only strict type-errors aliases readme)
     add_test(NAME compile_${check}
       COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/compile/check.py ${check}
         ${CMAKE_CXX_COMPILER} "$<TARGET_PROPERTY:Eigen3::Eigen,INTERFACE_INCLUDE_DIRECTORIES>"
         ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/compile-${check})
   endforeach()
+  set_tests_properties(compile_readme PROPERTIES
+    PASS_REGULAR_EXPRESSION "builds clean and runs")
   set_tests_properties(compile_include-only PROPERTIES
     PASS_REGULAR_EXPRESSION "from -I include: ok")
   set_tests_properties(compile_strict PROPERTIES
@@ -296,6 +298,11 @@ if(Python3_FOUND)
   add_test(NAME docs_citations_resolve
     COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_citations.py ${PROJECT_SOURCE_DIR})
   set_tests_properties(docs_citations_resolve PROPERTIES PASS_REGULAR_EXPRESSION " 0 problems")
+  # Every figure in README and in the headers' comments has its home on a docs/ page.
+  add_test(NAME docs_figures_traceable
+    COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_readme_figures.py
+      ${PROJECT_SOURCE_DIR})
+  set_tests_properties(docs_figures_traceable PROPERTIES PASS_REGULAR_EXPRESSION " 0 problems")
 endif()
 
 # The mutation tool's generator (tests/mutation), on snippets whose mutants are known by hand.

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
-"""Every citation of docs/derivations.md in the headers, tests and README resolves to a note or a
-section that exists, and every header that README or the docs name exists in include/.
+"""Every citation of docs/derivations.md in the headers, tests, README and docs/ pages resolves to a
+note or a section that exists, and every header that README or the docs name exists in include/.
 
   check_citations.py SOURCE_DIR
 """
@@ -19,6 +19,7 @@ def main():
     cited = 0
     sources = sorted((root / "include").rglob("*.hpp")) + sorted((root / "tests").glob("*.[ch]pp"))
     sources += [root / "README.md", root / "examples" / "parallel_parking.cpp"]
+    sources += sorted((root / "docs").glob("*.md"))
     for path in sources:
         text = path.read_text()
         if "equations.md" in text:
@@ -34,7 +35,7 @@ def main():
                 cited += 1
                 if v not in have:
                     problems.append(f"{path.relative_to(root)}: {kind} {v} is not in docs/derivations.md")
-    for path in [root / "README.md", root / "docs/derivations.md"]:
+    for path in [root / "README.md"] + sorted((root / "docs").glob("*.md")):
         for name in set(re.findall(r"`(?:detail/)?([a-z_0-9]+\.hpp)`", path.read_text())):
             if name not in headers:
                 problems.append(f"{path.relative_to(root)} names {name}, which is not a header")

@@ -1,5 +1,5 @@
 """ctest check of the parallel_parking example: exit codes, CSV header, convergence of the
-dynamic and unconstrained kinematic runs, the switch counts README documents, bad flags.
+dynamic and unconstrained kinematic runs, the switch counts docs/reproduction.md documents, bad flags.
 
 usage: check_parallel_parking.py PATH_TO_parallel_parking WORK_DIR
 """
@@ -31,7 +31,7 @@ def main():
     os.makedirs(work, exist_ok=True)
     csv_path = os.path.join(work, "parking.csv")
 
-    # Default experiment, long enough for the dynamic run to settle (README: 21 s).
+    # Default experiment, long enough for the dynamic run to settle (docs/reproduction.md: 21 s).
     result = run(binary, "--duration", "40", "--csv", csv_path)
     check(result.returncode == 0, f"default run exited {result.returncode}: {result.stderr}")
     header, runs = read_runs(csv_path)
@@ -44,7 +44,7 @@ def main():
         check(rows[0]["mode"] == "0", f"{name}: does not start in the singularity law")
         check(all(math.isfinite(float(r[c])) for r in rows for c in ("x", "y", "F", "N")),
               f"{name}: non-finite values")
-    # README: at the default eta_bar = 3 every controller switches exactly once.
+    # docs/reproduction.md: at the default eta_bar = 3 every controller switches exactly once.
     for name in ("kinematic", "constrained", "dynamic"):
         check(switches(runs[name]) == 1, f"{name}: {switches(runs[name])} switches, expected 1")
         check(f"switches          1 at" in result.stdout.split(name, 1)[1].split("\n\n")[0],
@@ -58,7 +58,7 @@ def main():
         check(abs(float(last["v"])) < 1e-2 and abs(float(last["omega"])) < 1e-2,
               f"{name}: not at rest at the end")
 
-    # README: at eta_bar = 1.2 the constrained kinematic run switches three times and still
+    # docs/reproduction.md: at eta_bar = 1.2 the constrained kinematic run switches three times and still
     # converges; at eta_bar = 1 it chatters and does not converge; the dynamic one switches 3
     # times at eta_bar = 1.
     sweep = run(binary, "--sweep", "1,1.2", "--duration", "40")

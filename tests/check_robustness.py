@@ -5,7 +5,7 @@
 
 For each seed: 1000 starts, exact model, 100 Hz. Each controller reaches the goal in at least
 97 % of the runs, and every failure is explained by its cause (docs/derivations.md, and
-README's robustness section): the run started in the switching set D_eta_bar, |eta| >= 3, where
+docs/reliability.md, Robustness figures): the run started in the switching set D_eta_bar, |eta| >= 3, where
 the singularity law acts first. The start's eta is computed here from the CSV's start pose by
 (2), (3) in plain Python, not by the library.
 """

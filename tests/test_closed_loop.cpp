@@ -182,9 +182,9 @@ TEST_CASE("kinematic switched controller switches exactly once from the parking 
 
 TEST_CASE("dynamic switched controller switch counts from the parking start",
           "[closed_loop][switch]") {
-  // Documented in README: at the default eta_bar = 3 the dynamic controller switches once and
-  // reaches the origin; at eta_bar = 1 the underdamped x3 (Table 1 violates k2^2/4 > k3) pushes
-  // |eta| back over eta_bar and it switches three times.
+  // Documented in docs/reproduction.md: at the default eta_bar = 3 the dynamic controller switches
+  // once and reaches the origin; at eta_bar = 1 the underdamped x3 (Table 1 violates k2^2/4 > k3)
+  // pushes |eta| back over eta_bar and it switches three times.
   const DynamicModeld model;
   {
     const DynamicControllerParamsd params;  // eta_bar = kDefaultEtaBar = 3

@@ -35,7 +35,7 @@ TEST_CASE("control loop holds the command and keeps the law switch count and tim
   CHECK(loop.command() == first.command);
   CHECK(loop.switch_count() == 0);
   const auto records = simulate_sampled(DynamicModeld{}, loop, s, {0.01, 1e-3, 40.0});
-  // The sampled run matches the continuous one of README: one switch, near 1.67 s.
+  // The sampled run matches the continuous one of docs/reproduction.md: one switch, near 1.67 s.
   CHECK(loop.switch_count() == 1);
   REQUIRE(loop.switch_log().size() == 1);
   CHECK(std::abs(loop.switch_log()[0] - 1.67) < 0.02);

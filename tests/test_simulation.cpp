@@ -109,7 +109,7 @@ TEST_CASE("runs too long to record are refused naming the step and the count", "
   CHECK_THROWS_WITH(simulate(KinematicModeld{}, KinematicControllerd{}, Posed(0.0, 2.0, 0.0),
                              SimulationOptionsd{1e-300, 1.0}),
                     Contains("SimulationOptions::dt = 1e-300") && Contains("e+299 steps"));
-  // The documented bound (README, Reliability) and a run just over it.
+  // The documented bound (docs/reliability.md) and a run just over it.
   STATIC_REQUIRE(kMaxRecordedSamples == 1e8);
   CHECK_THROWS_AS(simulate(KinematicModeld{}, KinematicControllerd{}, Posed(0.0, 2.0, 0.0),
                            SimulationOptionsd{1.0, kMaxRecordedSamples}),

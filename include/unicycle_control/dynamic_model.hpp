@@ -55,7 +55,7 @@ class DynamicModel {
  private:
   DynamicModelParams<Scalar> params_;
   // 1/m [1/kg] and 1/I [1/(kg m²)]: a multiply per stage instead of a division, which is slower
-  // (README, Performance, measures the step); results differ from F/m in the last bit.
+  // (docs/performance.md measures the step); results differ from F/m in the last bit.
   Scalar inverse_mass_;
   Scalar inverse_inertia_;
 };

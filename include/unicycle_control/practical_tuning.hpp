@@ -59,7 +59,7 @@ struct DynamicRobot {
 };
 
 /// @brief The range of robots tune_practical() supports, where the practical mode's targets were
-/// measured (README, comparison): |v| 0.1–3 m/s, |ω| 0.3–6 rad/s, F/m and N/I 0.2–10 (m/s²,
+/// measured (docs/comparison-grid.md): |v| 0.1–3 m/s, |ω| 0.3–6 rad/s, F/m and N/I 0.2–10 (m/s²,
 /// rad/s²), control periods 1–100 ms, position noise σ up to 5 cm. Outside it the tuner throws
 /// InvalidParameter.
 struct TunerRange {

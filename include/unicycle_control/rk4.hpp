@@ -38,7 +38,7 @@ UNICYCLE_CONTROL_INLINE State rk4_step(Rhs&& f, const typename State::Scalar& t,
   // The stages live in std::arrays and are combined one coefficient at a time with constant
   // indices, so the compiler keeps them in registers; as Eigen expressions, 2-wide packets over
   // 3- and 5-element vectors built coefficient by coefficient went through memory and took a
-  // third of the step's time (README, Performance). Same operations, same order, same results.
+  // third of the step's time (docs/performance.md). Same operations, same order, same results.
   const Coefficients x0 = detail::coefficients(x, Indices{});
   const Scalar half = dt / Scalar(2);
   const Coefficients c1 = detail::coefficients(k1, Indices{});

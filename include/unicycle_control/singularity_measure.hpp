@@ -13,7 +13,7 @@
 namespace unicycle_control {
 
 /// @brief Default switching threshold η̄. The paper gives none (docs/derivations.md, note 1);
-/// README's η̄ sweep is the evidence for this choice.
+/// docs/reproduction.md's η̄ sweep is the evidence for this choice.
 inline constexpr double kDefaultEtaBar = 3.0;
 
 /// @brief η = x3 / √(x1² + x2²) (Section III-A), from the first three entries of @p x.

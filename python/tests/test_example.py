@@ -1,4 +1,4 @@
-"""README's Python example: python/example.py is the text README shows, and it runs."""
+"""The Python example: python/example.py is the text docs/python.md shows, and it runs."""
 import os
 import subprocess
 import sys
@@ -9,10 +9,10 @@ ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)
 EXAMPLE = os.path.join(ROOT, "python", "example.py")
 
 
-def test_readme_shows_the_example_verbatim():
+def test_python_page_shows_the_example_verbatim():
     with open(EXAMPLE) as f:
         example = f.read()
-    with open(os.path.join(ROOT, "README.md")) as f:
+    with open(os.path.join(ROOT, "docs", "python.md")) as f:
         readme = f.read()
     assert f"```python\n{example}```" in readme
 

@@ -14,6 +14,9 @@
       finds every public template whose first parameter is Scalar (and whose others have
       defaults), generates a file that instantiates its d and f aliases and checks that they
       name Name<double> and Name<float>, and compiles it: a new template without aliases fails.
+  check.py readme CXX EIGEN_INCLUDE SOURCE_DIR WORK_DIR
+      README's C++ example, wrapped in main(), built with STRICT_FLAGS (Eigen as -isystem, as
+      README says) and run: it must print nothing and exit 0.
   check.py emit-aliases SOURCE_DIR OUT
       writes that file to OUT; CMake compiles it into the unit tests as well.
 """
@@ -165,6 +168,31 @@ def aliases(cxx, eigen, root, work):
     return 0
 
 
+def readme(cxx, eigen, root, work):
+    text = (root / "README.md").read_text()
+    block = re.search(r"```cpp\n(.*?)```", text, re.S)
+    if not block:
+        print("README has no C++ example")
+        return 1
+    lines = block.group(1).splitlines()
+    top = [l for l in lines if l.startswith(("#include", "namespace "))]
+    body = [l for l in lines if not l.startswith(("#include", "namespace "))]
+    source = work / "readme_example.cpp"
+    # The example's values are used, so that -Wunused cannot pass by the example doing nothing.
+    source.write_text("\n".join(top) + "\nint main() {\n" + "\n".join(body) +
+                      "\n  return out.input.allFinite() && run.switch_count() == 1 &&"
+                      " cmd.command.allFinite() ? 0 : 1;\n}\n")
+    exe = work / "readme_example"
+    built = run(compile_cmd(cxx, eigen, root, STRICT_FLAGS, source, exe))
+    if built.returncode != 0:
+        print(built.stdout + built.stderr)
+        return 1
+    ran = run([str(exe)])
+    ok = ran.returncode == 0 and not ran.stdout
+    print("README's C++ example: " + ("builds clean and runs" if ok else "FAILED"))
+    return 0 if ok else 1
+
+
 def main():
     if sys.argv[1] == "emit-aliases":  # check.py emit-aliases SOURCE_DIR OUT
         return emit_aliases(pathlib.Path(sys.argv[2]), pathlib.Path(sys.argv[3]))
@@ -172,7 +200,7 @@ def main():
     root, work = pathlib.Path(root), pathlib.Path(work)
     work.mkdir(parents=True, exist_ok=True)
     return {"include-only": include_only, "strict": strict, "type-errors": type_errors,
-            "aliases": aliases}[mode](cxx, eigen, root, work)
+            "aliases": aliases, "readme": readme}[mode](cxx, eigen, root, work)
 
 
 if __name__ == "__main__":
