@@ -41,8 +41,8 @@ class SafetyMonitor {
   /// @param guard the bounds, or none (never trips)
   /// @throws InvalidParameter if @p guard is invalid.
   explicit SafetyMonitor(const std::optional<SafetyGuard<Scalar>>& guard = std::nullopt)
-      : guard_(guard) {
-    if (guard_) guard_->validate();
+      : guard_(guard.value_or(SafetyGuard<Scalar>{})), enabled_(guard.has_value()) {
+    if (enabled_) guard_.validate();
   }
 
   /// @brief Starts a run at (@p x, @p y) [m] from the goal with continuous heading @p heading
@@ -63,9 +63,9 @@ class SafetyMonitor {
   bool check(const Scalar& x, const Scalar& y, const Scalar& heading) noexcept {
     using std::abs;
     using std::hypot;
-    if (guard_ && !tripped_) {
-      tripped_ = !(hypot(x, y) <= guard_->max_distance_ratio * start_scale_) ||
-                 !(abs(heading - start_heading_) <= guard_->max_heading_change);
+    if (enabled_ && !tripped_) {
+      tripped_ = !(hypot(x, y) <= guard_.max_distance_ratio * start_scale_) ||
+                 !(abs(heading - start_heading_) <= guard_.max_heading_change);
     }
     return tripped_;
   }
@@ -76,7 +76,10 @@ class SafetyMonitor {
   bool tripped() const noexcept { return tripped_; }
 
  private:
-  std::optional<SafetyGuard<Scalar>> guard_;
+  // The bounds and whether there are any (an optional here draws GCC 12's -Wmaybe-uninitialized
+  // at -O2 where the monitor has none).
+  SafetyGuard<Scalar> guard_;
+  bool enabled_;
   Scalar start_heading_ = Scalar(0);
   Scalar start_scale_ = Scalar(1);  // max(start distance, 1 m)
   bool tripped_ = false;
