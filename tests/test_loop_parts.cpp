@@ -269,6 +269,10 @@ TEST_CASE("tuner raises the noise floor by the mean square stability rule", "[pa
                     Catch::Contains("KinematicRobot::position_noise = 0.0625"));
   dynamic.position_noise = -0.001;
   CHECK_THROWS_WITH(tune_practical(dynamic), Catch::Contains("DynamicRobot::position_noise"));
+  dynamic.position_noise = 0.0625;  // valid alone, outside the tuner's range
+  CHECK_NOTHROW(dynamic.validate());
+  CHECK_THROWS_WITH(tune_practical(dynamic),
+                    Catch::Contains("DynamicRobot::position_noise = 0.0625"));
 }
 
 TEST_CASE("practical loop holds the goal under 1 cm and 1 degree noise at 20 Hz", "[parts]") {

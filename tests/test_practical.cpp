@@ -635,7 +635,8 @@ TEST_CASE("practical dynamic reference can be braked to rest at the goal", "[pra
     if (v_ref * z2 < 0) continue;  // closing
     const double outward_bound = std::sqrt(2 * a * p.outward_fraction * std::max(d, 1.0));
     CHECK(std::abs(v_ref) <= outward_bound * (1 + 1e-9));
-    outward_binds += std::abs(v_ref) > 0.999 * outward_bound ? 1 : 0;
+    // Counted beyond 1.5 m only, where the bound grows with d (ε d, not ε or ε / d).
+    outward_binds += d > 1.5 && std::abs(v_ref) > 0.999 * outward_bound ? 1 : 0;
   }
   CHECK(outward_binds > 20);
 }
