@@ -626,6 +626,7 @@ TEST_CASE("practical dynamic reference can be braked to rest at the goal", "[pra
   PracticalDynamicParamsd slow = p;
   slow.speed_bandwidth = 1;
   const PracticalDynamicControllerd outward(slow);
+  double grown = 0;
   for (int i = 0; i < 5000; ++i) {
     const double d = 0.5 + 3.5 * unit(gen), bearing = 2 * kPi * unit(gen);
     DynamicStated s;
@@ -635,10 +636,12 @@ TEST_CASE("practical dynamic reference can be braked to rest at the goal", "[pra
     if (v_ref * z2 < 0) continue;  // closing
     const double outward_bound = std::sqrt(2 * a * p.outward_fraction * std::max(d, 1.0));
     CHECK(std::abs(v_ref) <= outward_bound * (1 + 1e-9));
-    // Counted beyond 1.5 m only, where the bound grows with d (ε d, not ε or ε / d).
-    outward_binds += d > 1.5 && std::abs(v_ref) > 0.999 * outward_bound ? 1 : 0;
+    outward_binds += std::abs(v_ref) > 0.999 * outward_bound ? 1 : 0;
+    // Beyond 1 m the bound grows with d (ε d, not ε or ε / d): v_ref goes above the 1 m bound.
+    if (d > 1.1) grown = std::max(grown, std::abs(v_ref) / std::sqrt(2 * a * p.outward_fraction));
   }
   CHECK(outward_binds > 20);
+  CHECK(grown > 1.05);
 }
 
 TEST_CASE("floored switch compares x3 with eta bar times the floored radius", "[practical]") {
