@@ -190,7 +190,8 @@ void bind_parameters(py::module_& m) {
              field<CLP>("stop_at_goal", &CLP::stop_at_goal,
                         "command the controller's stop() once the goal is reached"),
              field<CLP>("settle_updates", &CLP::settle_updates,
-                        "consecutive updates within tolerance before the goal counts, >= 1"),
+                        "the goal counts once the latest measurement and the mean of the last "
+                        "settle_updates are within tolerance, 1..64"),
              field<CLP>("safety", &CLP::safety, "None (off) or the safety guard's bounds"));
 
   using SO = SimulationOptionsd;
