@@ -45,6 +45,10 @@ TEST_CASE("quantities of the same size do not convert into each other", "[types]
 
 TEST_CASE("untyped Eigen values and expressions convert to a quantity", "[types]") {
   STATIC_REQUIRE(std::is_convertible_v<Eigen::Vector2d, Velocityd>);
+  // The rule's price, documented (docs/usage.md, "Types"): an expression of one quantity is
+  // untyped, so `Wrenchd w = velocity * 1.0;` compiles. Named values are what the types guard.
+  STATIC_REQUIRE(std::is_convertible_v<decltype(Velocityd() * 1.0), Wrenchd>);
+  STATIC_REQUIRE_FALSE(std::is_convertible_v<Velocityd, Wrenchd>);
   const Velocityd a(1.0, 2.0);
   const Velocityd b = Velocityd::Zero();
   const Velocityd sum = a + b * 2.0;  // an expression has no quantity of its own
