@@ -191,7 +191,7 @@ ${CMAKE_CURRENT_SOURCE_DIR}/consumer/main.cpp -o '${CMAKE_CURRENT_BINARY_DIR}/pk
 ${UNICYCLE_CONTROL_PKG_CONFIG} --modversion unicycle_control")
   set_tests_properties(consumer_pkg_config PROPERTIES
     FIXTURES_REQUIRED staged_install
-    PASS_REGULAR_EXPRESSION "unicycle_control 0\\.1\\.0: parked with 1 switch\n${PROJECT_VERSION}")
+    PASS_REGULAR_EXPRESSION "unicycle_control ${PROJECT_VERSION}: parked with 1 switch\n${PROJECT_VERSION}")
 endif()
 
 # The parallel-parking example, run as a user would, and its figures.
