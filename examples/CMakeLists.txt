@@ -1,4 +1,5 @@
 # The examples' command lines are CLI11's (Debian: libcli11-dev); the library does not use it.
+add_subdirectory(tutorials)
 find_package(CLI11 2.1 REQUIRED)
 foreach(example parallel_parking diff_drive_robot robustness sweep compare)
   add_executable(${example} ${example}.cpp)

@@ -222,6 +222,20 @@ if(UNICYCLE_CONTROL_BUILD_EXAMPLES)
   endif()
 endif()
 
+# The tutorials, each checking its own outcome (exit 1 if it fails); their Python mirrors are
+# compared with them in python/tests/CMakeLists.txt.
+if(UNICYCLE_CONTROL_BUILD_EXAMPLES)
+  foreach(tutorial IN LISTS UNICYCLE_CONTROL_TUTORIALS)
+    add_test(NAME tutorial_${tutorial} COMMAND tutorial_${tutorial})
+  endforeach()
+  if(Python3_FOUND)
+    add_test(NAME tutorial_comparison_self_test
+      COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_tutorial.py --self-test)
+    set_tests_properties(tutorial_comparison_self_test PROPERTIES
+      PASS_REGULAR_EXPRESSION "all tutorial comparison self-tests passed")
+  endif()
+endif()
+
 # The differential-drive example parks at a goal given on the command line and rejects bad flags.
 if(UNICYCLE_CONTROL_BUILD_EXAMPLES)
   add_test(NAME diff_drive_robot_parks

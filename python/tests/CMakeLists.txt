@@ -18,3 +18,17 @@ add_test(NAME python_module_install
     ${CMAKE_COMMAND} -DPREFIX=${python_stage} -DBUILD_DIR=${PROJECT_BINARY_DIR}
       -DPYTHON=${Python3_EXECUTABLE} -DPACKAGES=${python_stage}/${UNICYCLE_CONTROL_PYTHON_INSTALL_DIR}
       -P ${CMAKE_CURRENT_SOURCE_DIR}/check_install.cmake)
+
+# Each tutorial's Python mirror runs from this build tree and prints what its C++ program prints.
+foreach(tutorial IN LISTS UNICYCLE_CONTROL_TUTORIALS)
+  if(TARGET tutorial_${tutorial})
+    add_test(NAME tutorial_${tutorial}_python
+      COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/check_tutorial.py
+        --cpp $<TARGET_FILE:tutorial_${tutorial}>
+        --python ${PROJECT_SOURCE_DIR}/examples/tutorials/${tutorial}.py
+        --interpreter ${Python3_EXECUTABLE}
+        --module-dir $<TARGET_FILE_DIR:unicycle_control_python>)
+    set_tests_properties(tutorial_${tutorial}_python PROPERTIES
+      PASS_REGULAR_EXPRESSION "tutorial and mirror agree")
+  endif()
+endforeach()
