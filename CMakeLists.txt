@@ -22,7 +22,7 @@ include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
 option(UNICYCLE_CONTROL_BUILD_TESTS "Build the tests" ${PROJECT_IS_TOP_LEVEL})
-option(UNICYCLE_CONTROL_BUILD_EXAMPLES "Build the examples" ${PROJECT_IS_TOP_LEVEL})
+option(UNICYCLE_CONTROL_BUILD_EXAMPLES "Build the examples, tutorials and studies" ${PROJECT_IS_TOP_LEVEL})
 option(UNICYCLE_CONTROL_BUILD_FUZZER "Build the libFuzzer harness (clang)" OFF)
 option(UNICYCLE_CONTROL_BUILD_BENCHMARKS "Build the benchmarks (Google Benchmark, Boost)" OFF)
 option(UNICYCLE_CONTROL_SANITIZE "Build tests and examples with ASan + UBSan, no recovery" OFF)
@@ -136,7 +136,10 @@ if(UNICYCLE_CONTROL_BUILD_TESTS OR UNICYCLE_CONTROL_BUILD_EXAMPLES)
   endif()
 endif()
 
+# The studies (compare, sweep, robustness; their own CMake project) and the examples and
+# tutorials, which share the studies' command-line and output helpers (studies/core).
 if(UNICYCLE_CONTROL_BUILD_EXAMPLES)
+  add_subdirectory(studies)
   add_subdirectory(examples)
 endif()
 

@@ -14,8 +14,8 @@
 #include <random>
 #include <string>
 
-#include "cli.hpp"
-#include "streaming.hpp"
+#include "core/cli.hpp"
+#include "core/streaming.hpp"
 #include "unicycle_control/unicycle_control.hpp"
 
 namespace uc = unicycle_control;

@@ -15,8 +15,8 @@
 #include <string>
 #include <vector>
 
-#include "cli.hpp"
-#include "streaming.hpp"
+#include "core/cli.hpp"
+#include "core/streaming.hpp"
 #include "unicycle_control/unicycle_control.hpp"
 
 namespace uc = unicycle_control;

@@ -47,10 +47,10 @@ if(Python3_FOUND)
   target_sources(unicycle_control_tests PRIVATE ${alias_source})
 endif()
 
-# The comparison's baselines (examples/baselines): not library code, tested on their own.
+# The comparison's baselines (studies/baselines): not library code, tested on their own.
 add_executable(unicycle_control_baseline_tests test_baselines.cpp)
 target_include_directories(unicycle_control_baseline_tests PRIVATE
-  ${PROJECT_SOURCE_DIR}/examples/baselines)
+  ${PROJECT_SOURCE_DIR}/studies/baselines)
 target_link_libraries(unicycle_control_baseline_tests PRIVATE
   unicycle_control::unicycle_control unicycle_control_catch_main unicycle_control_dev_options)
 catch_discover_tests(unicycle_control_baseline_tests EXTRA_ARGS --warn NoTests)

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""ctest check of examples/compare: the summary has exactly the documented columns and one row
+"""ctest check of studies/compare: the summary has exactly the documented columns and one row
 per controller, with values in their ranges; shards merged by `sweep merge` equal the unsharded
 per-run CSV byte for byte; bad flags exit 2 naming the flag and write nothing.
 
@@ -109,10 +109,10 @@ def main():
             if d == 0:
                 best = abs(th) / 2
             check(abs(float(row["t_bound"]) - best) <= 0.006, f"{family}: t_bound {row} vs {best}")
-    # examples/compare_grid.py: one table row per robot, family, rate and controller, and on
+    # studies/compare_grid.py: one table row per robot, family, rate and controller, and on
     # lateral starts (the paper's parking problem) the practical mode reaches every start.
     grid_md = path("grid.md")
-    grid = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "examples",
+    grid = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "studies",
                         "compare_grid.py")
     r = run(sys.executable, grid, compare, "--samples", "6", "--families", "lateral,near",
             "--rates", "50", "--robots", "k1,2;d10,15,20,20", "--threads", "2", "--out", grid_md)

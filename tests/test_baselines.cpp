@@ -1,4 +1,4 @@
-// The comparison's baselines (examples/baselines): Nav2's graceful controller against the values
+// The comparison's baselines (studies/baselines): Nav2's graceful controller against the values
 // of navigation2's own tests (test_graceful_controller.cpp, test_egopolar.cpp at a3a97043), the
 // polar law against values worked by hand from move_to_pose.py, and both parking the kinematic
 // robot through the library's sampled loop.

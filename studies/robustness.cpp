@@ -18,8 +18,8 @@
 #include <thread>
 #include <vector>
 
-#include "cli.hpp"
-#include "streaming.hpp"
+#include "core/cli.hpp"
+#include "core/streaming.hpp"
 #include "unicycle_control/unicycle_control.hpp"
 
 namespace uc = unicycle_control;

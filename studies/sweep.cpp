@@ -1,7 +1,7 @@
 // Sweeps at scale: N independent closed-loop parking simulations (start poses on a grid or at
 // random, seeded) across all cores with std::thread, a progress bar on the terminal, and
 // --shard i/n so that a Slurm job array or GNU parallel can split one study across machines;
-// `sweep merge` joins the shards' CSV files. examples/plot_sweep.py renders the outcome map.
+// `sweep merge` joins the shards' CSV files. studies/plot_sweep.py renders the outcome map.
 //
 //   sweep run [--grid NX,NY,NTH | --random N] [--range R] [--seed S] [--controller C]
 //             [--duration T] [--threads K] [--shard i/n] [--output FILE] [--progress auto|on|off]
@@ -24,8 +24,8 @@
 #include <thread>
 #include <vector>
 
-#include "cli.hpp"
-#include "streaming.hpp"
+#include "core/cli.hpp"
+#include "core/streaming.hpp"
 #include "unicycle_control/unicycle_control.hpp"
 
 namespace uc = unicycle_control;

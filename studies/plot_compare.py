@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Figures of examples/compare: the fraction of starts that have reached the goal (and stay) by
+"""Figures of studies/compare: the fraction of starts that have reached the goal (and stay) by
 time t, per controller, and the paths of each controller's three worst runs.
 
   plot_compare.py RUNS.csv PATHS.csv OUTPUT.png [TITLE]

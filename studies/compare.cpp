@@ -1,5 +1,5 @@
 // Head to head: the paper's switched controllers and the controllers a robot developer already
-// knows (examples/baselines: Nav2's graceful controller, the polar move-to-pose law), on the same
+// knows (studies/baselines: Nav2's graceful controller, the polar move-to-pose law), on the same
 // seeded starts, robot, control rate, limits, noise and delay. One table row per controller,
 // a summary CSV and a per-run CSV (shards merge with `sweep merge`).
 #include <unistd.h>
@@ -22,8 +22,8 @@
 
 #include "baselines/graceful.hpp"
 #include "baselines/polar.hpp"
-#include "cli.hpp"
-#include "streaming.hpp"
+#include "core/cli.hpp"
+#include "core/streaming.hpp"
 #include "unicycle_control/unicycle_control.hpp"
 
 namespace uc = unicycle_control;

@@ -1,0 +1,31 @@
+# The studies: compare, sweep and robustness, the programs behind docs/comparison*.md,
+# docs/reliability.md and docs/performance.md. A CMake project of its own: built from the
+# repository's top level (UNICYCLE_CONTROL_BUILD_STUDIES), or alone against an installed library:
+#   cmake -S studies -B build/studies && cmake --build build/studies
+# core/ is what the three share (command lines, streaming output, the controller registry, the
+# start families, the outcome of a run); baselines/ the controllers they are compared with.
+cmake_minimum_required(VERSION 3.21)
+project(unicycle_control_studies LANGUAGES CXX)
+
+if(PROJECT_IS_TOP_LEVEL)
+  find_package(unicycle_control 0.2 REQUIRED)
+  set(CMAKE_CXX_STANDARD 17)
+  set(CMAKE_CXX_STANDARD_REQUIRED ON)
+  set(CMAKE_CXX_EXTENSIONS OFF)
+  add_library(unicycle_control_dev_options INTERFACE)
+  target_compile_options(unicycle_control_dev_options INTERFACE -Wall -Wextra -Wpedantic -Werror
+    $<$<CXX_COMPILER_ID:GNU>:-Wno-array-bounds>)
+endif()
+
+# The command lines are CLI11's (Debian: libcli11-dev); the library does not use it.
+find_package(CLI11 2.1 REQUIRED)
+find_package(Threads REQUIRED)
+add_library(unicycle_control_studies_core INTERFACE)
+target_include_directories(unicycle_control_studies_core INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(unicycle_control_studies_core INTERFACE
+  unicycle_control::unicycle_control CLI11::CLI11 Threads::Threads)
+
+foreach(study robustness sweep compare)
+  add_executable(${study} ${study}.cpp)
+  target_link_libraries(${study} PRIVATE unicycle_control_studies_core unicycle_control_dev_options)
+endforeach()
