@@ -19,6 +19,9 @@
 #include <vector>
 
 #include "core/cli.hpp"
+#include "core/hooks.hpp"
+#include "core/outcome.hpp"
+#include "core/starts.hpp"
 #include "core/streaming.hpp"
 #include "unicycle_control/unicycle_control.hpp"
 
@@ -26,7 +29,7 @@ namespace uc = unicycle_control;
 
 namespace {
 
-constexpr double kPi = EIGEN_PI;  // the one pi of the library and its examples
+using studies::kPi;  // the one pi of the studies (core/starts.hpp)
 constexpr double kPhysicsDt = 1e-3;
 constexpr double kNearGoal = 0.05;  // m: switches closer than this are chatter
 
@@ -149,15 +152,10 @@ struct Result {
 template <typename Controller>
 Result run_one(const Options& o, Scenario scenario, const typename Controller::Params& params,
                long index) {
-  std::seed_seq seq{static_cast<unsigned long>(o.seed), static_cast<unsigned long>(index)};
-  std::mt19937_64 gen(seq);
+  std::mt19937_64 gen = studies::run_generator(o.seed, index);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  std::normal_distribution<double> gauss(0.0, 1.0);
   Result result;
-  const double radius = 10.0 * std::sqrt(unit(gen));
-  const double bearing = 2 * kPi * unit(gen);
-  result.start = uc::Posed(radius * std::cos(bearing), radius * std::sin(bearing),
-                           uc::wrap_angle(2 * kPi * unit(gen)));
+  result.start = studies::disc_start(gen, 10.0);
   uc::DynamicModelParamsd plant;  // the controller keeps Table 1's nominal m and I
   if (scenario == Scenario::kModelError) {
     plant.mass *= 0.7 + 0.6 * unit(gen);
@@ -171,33 +169,25 @@ Result run_one(const Options& o, Scenario scenario, const typename Controller::P
   options.control_period = scenario == Scenario::kSampling50ms ? 0.05 : 0.01;
   options.physics_dt = kPhysicsDt;
   options.duration = o.duration;
-  const uc::WrenchLimitsd saturation{20.0, 20.0, uc::LimitMode::kClamp};
-  const uc::GoalTolerance<double> goal;  // 1 cm and 1 degree (speeds are not asked here)
+  uc::WrenchLimitsd saturation;  // clamped per channel
+  saturation.max_force = 20.0;
+  saturation.max_torque = 20.0;
+  saturation.mode = uc::LimitMode::kClamp;
 
-  const auto measure = [&](double /*t*/, const uc::DynamicStated& state) {
-    uc::DynamicStated measured = state;
-    if (scenario == Scenario::kNoise) {
-      measured[0] += 0.01 * gauss(gen);
-      measured[1] += 0.01 * gauss(gen);
-      measured[2] += goal.heading * gauss(gen);
-    }
-    return measured;
-  };
-  uc::Wrenchd pending = uc::Wrenchd::Zero();  // the delayed command
+  // The noise continues the start's stream: 1 cm on x and y, 1 degree on theta.
+  const bool noisy = scenario == Scenario::kNoise;
+  studies::PoseNoise measure(gen, noisy ? 0.01 : 0.0, noisy ? kPi / 180 : 0.0);
+  studies::Delay<uc::Wrenchd> delay(scenario == Scenario::kDelay ? 1 : 0);
   const auto actuate = [&](double /*t*/, const uc::DynamicStated& /*state*/,
                            const uc::Wrenchd& command) {
-    uc::Wrenchd applied = command;
-    if (scenario == Scenario::kDelay) std::swap(applied, pending);
-    if (scenario == Scenario::kSaturation) applied = uc::limit(applied, saturation);
-    return applied;
+    const uc::Wrenchd applied = delay(command);
+    return scenario == Scenario::kSaturation ? uc::limit(applied, saturation) : applied;
   };
+  studies::Reach reach;
   bool first = true;
   uc::Law last_law = uc::Law::kSingularity;
-  bool inside = false;
   const auto observe = [&](const auto& record) {
-    const bool within = goal.contains(uc::Posed(record.state.template head<3>()));
-    if (within && !inside) result.reach_time = record.t;
-    inside = within;
+    reach.observe(record.t, uc::Posed(record.state.template head<3>()));
     if (!first && record.law != last_law && record.state.template head<2>().norm() < kNearGoal) {
       ++result.near_goal_switches;
     }
@@ -210,8 +200,8 @@ Result run_one(const Options& o, Scenario scenario, const typename Controller::P
       uc::run_sampled(model, loop, start, options, measure, actuate, observe);
   result.final_distance = end.head<2>().norm();
   result.final_heading = std::abs(uc::wrap_angle(end[2]));
-  result.reached = inside && goal.contains(uc::Posed(end.head<3>()));
-  if (!result.reached) result.reach_time = -1;
+  result.reached = reach.finish(uc::Posed(end.head<3>()));
+  result.reach_time = reach.time();
   result.switches = loop.switch_count();
   return result;
 }

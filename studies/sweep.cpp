@@ -25,14 +25,14 @@
 #include <vector>
 
 #include "core/cli.hpp"
+#include "core/outcome.hpp"
+#include "core/starts.hpp"
 #include "core/streaming.hpp"
 #include "unicycle_control/unicycle_control.hpp"
 
 namespace uc = unicycle_control;
 
 namespace {
-
-constexpr double kPi = EIGEN_PI;  // the one pi of the library and its examples
 
 constexpr const char* kHeader =
     "index,x0,y0,theta0,reached,settling_time,switches,final_distance,final_heading";
@@ -116,20 +116,10 @@ void add_run_options(CLI::App& run, RunOptions& o) {
 
 uc::Posed start_pose(const RunOptions& o, long k) {
   if (o.random > 0) {
-    std::seed_seq seq{static_cast<unsigned long>(o.seed), static_cast<unsigned long>(k)};
-    std::mt19937_64 gen(seq);
-    std::uniform_real_distribution<double> u(-1.0, 1.0);
-    const double x = o.range * u(gen), y = o.range * u(gen);
-    return {x, y, kPi * u(gen)};
+    std::mt19937_64 gen = studies::run_generator(o.seed, k);
+    return studies::square_start(gen, o.range);
   }
-  const long ix = k % o.nx, iy = (k / o.nx) % o.ny, ith = k / (o.nx * o.ny);
-  const auto axis = [&](long i, long n) {
-    return n == 1 ? 0.0
-                  : -o.range + 2 * o.range * static_cast<double>(i) / static_cast<double>(n - 1);
-  };
-  const double heading =
-      o.nth == 1 ? 0.0 : -kPi + 2 * kPi * static_cast<double>(ith) / static_cast<double>(o.nth);
-  return {axis(ix, o.nx), axis(iy, o.ny), heading};
+  return studies::grid_start(k, o.nx, o.ny, o.nth, o.range);
 }
 
 struct Outcome {
@@ -151,19 +141,16 @@ Outcome simulate_one(const RunOptions& o, const Controller& controller, long k) 
   s << out.start, 0.0, 0.0;
   const long steps = std::lround(o.duration / dt);
   uc::Law law = controller.compute(s).law;
-  const uc::GoalTolerance<double> goal;  // 1 cm and 1 degree
-  bool inside = false;
+  studies::Reach reach;
   for (long i = 0; i < steps; ++i) {
     const auto step = uc::closed_loop_step(model, controller, s, static_cast<double>(i) * dt, dt);
     if (i > 0 && step.output.law != law) ++out.switches;
     law = step.output.law;
     s = step.next;
-    const bool within = goal.contains(uc::Posed(s.head<3>()));
-    if (within && !inside) out.settling_time = static_cast<double>(i + 1) * dt;
-    inside = within;
+    reach.observe(static_cast<double>(i + 1) * dt, uc::Posed(s.head<3>()));
   }
-  out.reached = inside;
-  if (!inside) out.settling_time = -1;
+  out.reached = reach.finish(uc::Posed(s.head<3>()));
+  out.settling_time = reach.time();
   out.final_distance = s.head<2>().norm();
   out.final_heading = std::abs(uc::wrap_angle(s[2]));
   return out;

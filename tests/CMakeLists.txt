@@ -55,6 +55,14 @@ target_link_libraries(unicycle_control_baseline_tests PRIVATE
   unicycle_control::unicycle_control unicycle_control_catch_main unicycle_control_dev_options)
 catch_discover_tests(unicycle_control_baseline_tests EXTRA_ARGS --warn NoTests)
 
+# The studies' core (studies/core): start families, "reached", hooks, time bound, registry.
+if(TARGET unicycle_control_studies_core)
+  add_executable(unicycle_control_studies_tests test_studies_core.cpp)
+  target_link_libraries(unicycle_control_studies_tests PRIVATE unicycle_control_studies_core
+    unicycle_control_catch_main unicycle_control_dev_options)
+  catch_discover_tests(unicycle_control_studies_tests EXTRA_ARGS --warn NoTests)
+endif()
+
 # Counting malloc needs a binary of its own (it replaces malloc) and no sanitizer, which
 # replaces malloc itself.
 if(NOT UNICYCLE_CONTROL_SANITIZE)
@@ -159,6 +167,21 @@ add_test(NAME consumer_find_package
 set_tests_properties(consumer_find_package PROPERTIES
   FIXTURES_REQUIRED staged_install
   PASS_REGULAR_EXPRESSION "unicycle_control ${PROJECT_VERSION}: parked with 1 switch")
+# The studies are a CMake project of their own: configured alone against the installed library
+# (compare, which includes all of studies/core, built and run).
+if(UNICYCLE_CONTROL_BUILD_EXAMPLES)
+  add_test(NAME studies_standalone
+    COMMAND ${CMAKE_CTEST_COMMAND}
+      --build-and-test ${PROJECT_SOURCE_DIR}/studies ${CMAKE_CURRENT_BINARY_DIR}/studies_standalone
+      --build-generator ${CMAKE_GENERATOR}
+      --build-target compare
+      --build-options -DCMAKE_PREFIX_PATH=${staging} -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}
+        -DCMAKE_BUILD_TYPE=Release
+      --test-command compare --samples 4 --progress off --controllers practical)
+  set_tests_properties(studies_standalone PROPERTIES
+    FIXTURES_REQUIRED staged_install TIMEOUT 600
+    PASS_REGULAR_EXPRESSION "practical +100.0%")
+endif()
 # 0.x minor versions may break the API (CHANGELOG.md): a request for an older minor is refused.
 math(EXPR older_minor "${PROJECT_VERSION_MINOR} - 1")
 add_test(NAME consumer_refuses_older_minor

@@ -142,6 +142,25 @@ TEST_CASE("velocity tracking uses the force gain for F and the torque gain for N
   REQUIRE((std::abs(out.input[0]) > 5.0 || std::abs(out.input[1]) > 7.0));
 }
 
+TEST_CASE("track_velocity is proportional feedback on each speed with its own gain",
+          "[controller]") {
+  VelocityFeedbackGainsd gains;
+  gains.force_gain = 3.0;
+  gains.torque_gain = 5.0;
+  DynamicStated s;
+  s << 7.0, -2.0, 0.9, 0.4, -0.2;  // the pose must not matter
+  const Wrenchd w = track_velocity(s, Velocityd(1.0, 0.5), gains);
+  CHECK(w[0] == Approx(3.0 * 0.6).epsilon(1e-15));
+  CHECK(w[1] == Approx(5.0 * 0.7).epsilon(1e-15));
+  DynamicStated moved = s;
+  moved.head<3>() << -4.0, 11.0, -2.5;
+  CHECK(track_velocity(moved, Velocityd(1.0, 0.5), gains) == w);
+  // At the reference speeds nothing is commanded.
+  CHECK(track_velocity(s, Velocityd(0.4, -0.2), gains).isZero(0.0));
+  gains.torque_gain = 0.0;
+  REQUIRE_THROWS_WITH(gains.validate(), Catch::Contains("VelocityFeedbackGains::torque_gain = 0"));
+}
+
 TEST_CASE("sufficient conditions compare against a quarter of the squared gain", "[validation]") {
   // ks2 = 2: ks2^2/4 = 1 (ks2/4 would be 0.5). ks1 = 0.7 meets Prop. 3.5; 1.2 does not.
   DynamicControllerParamsd p;

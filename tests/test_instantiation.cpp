@@ -37,6 +37,7 @@ namespace unicycle_control {
   template class ControlLoop<TrackedKinematicController<S>>;                        \
   template class SwitchLog<S>;                                                      \
   template struct SampledSimulationOptions<S>;                                      \
+  template struct VelocityFeedbackGains<S>;                                         \
   template struct VelocityTrackingParams<S>;                                        \
   template class TrackedKinematicController<S>;                                     \
   template struct SimulationOptions<S>;                                             \

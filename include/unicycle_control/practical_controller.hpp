@@ -22,6 +22,7 @@
 #include "unicycle_control/state.hpp"
 #include "unicycle_control/switched_controller.hpp"
 #include "unicycle_control/transforms.hpp"
+#include "unicycle_control/velocity_tracking.hpp"
 
 namespace unicycle_control {
 
@@ -273,12 +274,11 @@ struct PracticalDynamicControllerSpec
  private:
   UNICYCLE_CONTROL_INLINE static Input track(const State& state, const Velocity<Scalar>& reference,
                                              const Params& params) noexcept {
-    const Scalar force = params.model.mass * params.speed_bandwidth *
-                         (reference[input_index::kLinear] - state[state_index::kV]);
-    const Scalar torque = params.model.inertia * params.turn_bandwidth *
-                          (reference[input_index::kAngular] - state[state_index::kOmega]);
-    return detail::limit_pair(Eigen::Matrix<Scalar, 2, 1>(force, torque), params.max_force,
-                              params.max_torque, LimitMode::kClamp);
+    VelocityFeedbackGains<Scalar> gains;  // F = m b_v (v_ref − v), N = I b_ω (ω_ref − ω)
+    gains.force_gain = params.model.mass * params.speed_bandwidth;
+    gains.torque_gain = params.model.inertia * params.turn_bandwidth;
+    return detail::limit_pair(Eigen::Matrix<Scalar, 2, 1>(track_velocity(state, reference, gains)),
+                              params.max_force, params.max_torque, LimitMode::kClamp);
   }
 };
 

@@ -17,6 +17,35 @@
 
 namespace unicycle_control {
 
+/// @brief The gains of proportional velocity feedback, F = kF (v_ref − v), N = kN (ω_ref − ω).
+/// Defaults: Table 1's feedback gain, read literally (docs/derivations.md, note 4).
+template <typename Scalar>
+struct VelocityFeedbackGains {
+  Scalar force_gain = Scalar(table1::kVelocityFeedbackGain);   ///< kF [N s/m], > 0
+  Scalar torque_gain = Scalar(table1::kVelocityFeedbackGain);  ///< kN [N m s/rad], > 0
+
+  /// @throws InvalidParameter naming the first invalid field.
+  void validate() const {
+    detail::require_positive("VelocityFeedbackGains::force_gain", force_gain);
+    detail::require_positive("VelocityFeedbackGains::torque_gain", torque_gain);
+  }
+};
+
+/// @brief Velocity tracking (Section IV-A): the (F, N) that drives the speeds (v, ω) of
+/// @p state towards @p reference. The one tracker of the library: the tracked kinematic
+/// controller uses it with its gains, the practical dynamic controller with m b_v and I b_ω.
+/// @param state the dynamic state; only its (v, ω) is read
+/// @param reference (v_ref, ω_ref) [m/s, rad/s]
+/// @param gains kF, kN
+template <typename Scalar>
+UNICYCLE_CONTROL_INLINE Wrench<Scalar> track_velocity(
+    const DynamicState<Scalar>& state, const Velocity<Scalar>& reference,
+    const VelocityFeedbackGains<Scalar>& gains) noexcept {
+  return Wrench<Scalar>(
+      gains.force_gain * (reference[input_index::kLinear] - state[state_index::kV]),
+      gains.torque_gain * (reference[input_index::kAngular] - state[state_index::kOmega]));
+}
+
 /// @brief Velocity-tracking feedback. Table 1's "feedback gain = 200" does not say whether it
 /// multiplies m and I (docs/derivations.md, note 4); here each gain carries its own units, so
 /// `force_gain = 200` is the literal reading and `force_gain = 200 * m` the scaled one.
@@ -81,10 +110,10 @@ struct TrackedKinematicControllerSpec
   UNICYCLE_CONTROL_INLINE static Input input(const PowerForm<Scalar>& z, const State& state,
                                              const IntegratorInput<Scalar>& u,
                                              const Params& params) noexcept {
-    const Velocity<Scalar> reference = detail::velocity_from_integrator_input(z, u);
-    const Input wrench(
-        params.force_gain * (reference[input_index::kLinear] - state[state_index::kV]),
-        params.torque_gain * (reference[input_index::kAngular] - state[state_index::kOmega]));
+    VelocityFeedbackGains<Scalar> gains;
+    gains.force_gain = params.force_gain;
+    gains.torque_gain = params.torque_gain;
+    const Input wrench = track_velocity(state, detail::velocity_from_integrator_input(z, u), gains);
     return params.limits ? limit(wrench, *params.limits) : wrench;
   }
 };
@@ -97,6 +126,7 @@ class TrackedKinematicController
   using SwitchedController<TrackedKinematicControllerSpec<Scalar>>::SwitchedController;
 };
 
+UNICYCLE_CONTROL_SCALAR_ALIASES(VelocityFeedbackGains);
 UNICYCLE_CONTROL_SCALAR_ALIASES(VelocityTrackingParams);
 UNICYCLE_CONTROL_SCALAR_ALIASES(TrackedKinematicControllerSpec);
 UNICYCLE_CONTROL_SCALAR_ALIASES(TrackedKinematicController);
