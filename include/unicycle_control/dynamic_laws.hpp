@@ -7,6 +7,7 @@
 #include "unicycle_control/detail/inline.hpp"
 #include "unicycle_control/detail/numeric.hpp"
 #include "unicycle_control/detail/validation.hpp"
+#include "unicycle_control/law_base.hpp"
 #include "unicycle_control/state.hpp"
 #include "unicycle_control/table1.hpp"
 
@@ -51,7 +52,9 @@ struct DynamicSingularityGains {
 /// Closed loop with (5): ẍ3 + k2 ẋ3 + k3 x3 = 0 exactly (Prop. 3.4). Like (6) it is undefined
 /// on G∞; there the singular term is dropped, and beyond |η| = 1/ε it saturates.
 template <typename Scalar>
-class DynamicInvariantLaw {
+class DynamicInvariantLaw
+    : public LawBase<DynamicInvariantLaw<Scalar>, DoubleIntegratorState<Scalar>,
+                     IntegratorInput<Scalar>, DynamicInvariantGains<Scalar>> {
  public:
   /// @brief The state type.
   using State = DoubleIntegratorState<Scalar>;
@@ -61,13 +64,7 @@ class DynamicInvariantLaw {
   using Gains = DynamicInvariantGains<Scalar>;
 
   /// @throws InvalidParameter if @p gains is invalid.
-  explicit DynamicInvariantLaw(const Gains& gains = {}) : gains_(detail::validated(gains)) {}
-
-  /// @param rho (x1, x2, x3, ẋ1, ẋ2)
-  /// @return (u1, u2)
-  UNICYCLE_CONTROL_INLINE Input operator()(const State& rho) const noexcept {
-    return evaluate(gains_, rho);
-  }
+  using DynamicInvariantLaw::LawBase::LawBase;
 
   /// @brief The law with @p gains that the caller has validated (a controller stores its
   /// gains once, in its parameters, and calls this).
@@ -76,12 +73,6 @@ class DynamicInvariantLaw {
     return Input(-gains.k1 * rho[0] - gains.k2 * rho[3] + gains.k3 * s.t2,
                  -gains.k1 * rho[1] - gains.k2 * rho[4] - gains.k3 * s.t1);
   }
-
-  /// @brief The gains, as validated by the constructor.
-  const Gains& gains() const noexcept { return gains_; }
-
- private:
-  Gains gains_;
 };
 
 /// @brief Singularity law (9): u1 = ks2 ẋ1 + ks1 x1 + kd, u2 = ks2 ẋ2 + ks1 x2 + kd.
@@ -89,7 +80,9 @@ class DynamicInvariantLaw {
 /// Closed loop: ẍi = ks2 ẋi + ks1 xi + kd, whose roots ½ks2 ± ½√(ks2² + 4 ks1) have one positive
 /// (Prop. 3.5 prints a sign slip, docs/derivations.md, note 3): x1, x2 grow and leave G_η̄.
 template <typename Scalar>
-class DynamicSingularityLaw {
+class DynamicSingularityLaw
+    : public LawBase<DynamicSingularityLaw<Scalar>, DoubleIntegratorState<Scalar>,
+                     IntegratorInput<Scalar>, DynamicSingularityGains<Scalar>> {
  public:
   /// @brief The state type.
   using State = DoubleIntegratorState<Scalar>;
@@ -99,13 +92,7 @@ class DynamicSingularityLaw {
   using Gains = DynamicSingularityGains<Scalar>;
 
   /// @throws InvalidParameter if @p gains is invalid.
-  explicit DynamicSingularityLaw(const Gains& gains = {}) : gains_(detail::validated(gains)) {}
-
-  /// @param rho (x1, x2, x3, ẋ1, ẋ2)
-  /// @return (u1, u2)
-  UNICYCLE_CONTROL_INLINE Input operator()(const State& rho) const noexcept {
-    return evaluate(gains_, rho);
-  }
+  using DynamicSingularityLaw::LawBase::LawBase;
 
   /// @brief The law with @p gains that the caller has validated (a controller stores its
   /// gains once, in its parameters, and calls this).
@@ -113,12 +100,6 @@ class DynamicSingularityLaw {
     return Input(gains.ks2 * rho[3] + gains.ks1 * rho[0] + gains.kd,
                  gains.ks2 * rho[4] + gains.ks1 * rho[1] + gains.kd);
   }
-
-  /// @brief The gains, as validated by the constructor.
-  const Gains& gains() const noexcept { return gains_; }
-
- private:
-  Gains gains_;
 };
 
 UNICYCLE_CONTROL_SCALAR_ALIASES(DynamicInvariantGains);

@@ -7,6 +7,7 @@
 #include "unicycle_control/detail/inline.hpp"
 #include "unicycle_control/detail/numeric.hpp"
 #include "unicycle_control/detail/validation.hpp"
+#include "unicycle_control/law_base.hpp"
 #include "unicycle_control/state.hpp"
 #include "unicycle_control/table1.hpp"
 
@@ -48,7 +49,9 @@ struct KinematicSingularityGains {
 /// The law is undefined on D∞; there it returns −k1 (x1, x2) (the singular term dropped), and
 /// for |η| beyond 1/ε the term saturates, so the output is finite for every finite input.
 template <typename Scalar>
-class KinematicInvariantLaw {
+class KinematicInvariantLaw
+    : public LawBase<KinematicInvariantLaw<Scalar>, IntegratorState<Scalar>,
+                     IntegratorInput<Scalar>, KinematicInvariantGains<Scalar>> {
  public:
   /// @brief The state type.
   using State = IntegratorState<Scalar>;
@@ -58,13 +61,7 @@ class KinematicInvariantLaw {
   using Gains = KinematicInvariantGains<Scalar>;
 
   /// @throws InvalidParameter if @p gains is invalid.
-  explicit KinematicInvariantLaw(const Gains& gains = {}) : gains_(detail::validated(gains)) {}
-
-  /// @param x (x1, x2, x3)
-  /// @return (u1, u2)
-  UNICYCLE_CONTROL_INLINE Input operator()(const State& x) const noexcept {
-    return evaluate(gains_, x);
-  }
+  using KinematicInvariantLaw::LawBase::LawBase;
 
   /// @brief The law with @p gains that the caller has validated (a controller stores its
   /// gains once, in its parameters, and calls this).
@@ -72,18 +69,14 @@ class KinematicInvariantLaw {
     const detail::SingularTerm<Scalar> s = detail::singular_term(x[0], x[1], x[2]);
     return Input(-gains.k1 * x[0] + gains.k2 * s.t2, -gains.k1 * x[1] - gains.k2 * s.t1);
   }
-
-  /// @brief The gains, as validated by the constructor.
-  const Gains& gains() const noexcept { return gains_; }
-
- private:
-  Gains gains_;
 };
 
 /// @brief Singularity law (7): u1 = ks x1 + kp, u2 = ks x2 + kp; drives r up exponentially
 /// (ẋ3 = kp (x1 − x2)), out of D_η̄.
 template <typename Scalar>
-class KinematicSingularityLaw {
+class KinematicSingularityLaw
+    : public LawBase<KinematicSingularityLaw<Scalar>, IntegratorState<Scalar>,
+                     IntegratorInput<Scalar>, KinematicSingularityGains<Scalar>> {
  public:
   /// @brief The state type.
   using State = IntegratorState<Scalar>;
@@ -93,25 +86,13 @@ class KinematicSingularityLaw {
   using Gains = KinematicSingularityGains<Scalar>;
 
   /// @throws InvalidParameter if @p gains is invalid.
-  explicit KinematicSingularityLaw(const Gains& gains = {}) : gains_(detail::validated(gains)) {}
-
-  /// @param x (x1, x2, x3)
-  /// @return (u1, u2)
-  UNICYCLE_CONTROL_INLINE Input operator()(const State& x) const noexcept {
-    return evaluate(gains_, x);
-  }
+  using KinematicSingularityLaw::LawBase::LawBase;
 
   /// @brief The law with @p gains that the caller has validated (a controller stores its
   /// gains once, in its parameters, and calls this).
   UNICYCLE_CONTROL_INLINE static Input evaluate(const Gains& gains, const State& x) noexcept {
     return Input(gains.ks * x[0] + gains.kp, gains.ks * x[1] + gains.kp);
   }
-
-  /// @brief The gains, as validated by the constructor.
-  const Gains& gains() const noexcept { return gains_; }
-
- private:
-  Gains gains_;
 };
 
 UNICYCLE_CONTROL_SCALAR_ALIASES(KinematicInvariantGains);

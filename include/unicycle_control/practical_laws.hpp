@@ -12,6 +12,7 @@
 #include "unicycle_control/detail/validation.hpp"
 #include "unicycle_control/goal_frame.hpp"
 #include "unicycle_control/kinematic_laws.hpp"
+#include "unicycle_control/law_base.hpp"
 #include "unicycle_control/state.hpp"
 
 namespace unicycle_control {
@@ -49,20 +50,15 @@ struct FlooredInvariantGains {
 /// floor would leave a rest set, r = 0 with |x3| below η̄ r_f: a robot beside the goal at the
 /// goal's heading would never move. The floored η = |x3| / √(r² + r_f²) never grows (section 10).
 template <typename Scalar>
-class FlooredInvariantLaw {
+class FlooredInvariantLaw : public LawBase<FlooredInvariantLaw<Scalar>, IntegratorState<Scalar>,
+                                           IntegratorInput<Scalar>, FlooredInvariantGains<Scalar>> {
  public:
   using State = IntegratorState<Scalar>;        ///< (x1, x2, x3)
   using Input = IntegratorInput<Scalar>;        ///< (u1, u2)
   using Gains = FlooredInvariantGains<Scalar>;  ///< k1, k2, r_f, η_f
 
   /// @throws InvalidParameter if @p gains is invalid.
-  explicit FlooredInvariantLaw(const Gains& gains = {}) : gains_(detail::validated(gains)) {}
-
-  /// @param x (x1, x2, x3)
-  /// @return (u1, u2)
-  UNICYCLE_CONTROL_INLINE Input operator()(const State& x) const noexcept {
-    return evaluate(gains_, x);
-  }
+  using FlooredInvariantLaw::LawBase::LawBase;
 
   /// @brief The law with @p gains that the caller has validated.
   UNICYCLE_CONTROL_INLINE static Input evaluate(const Gains& gains, const State& x) noexcept {
@@ -90,12 +86,6 @@ class FlooredInvariantLaw {
     }
     return u;
   }
-
-  /// @brief The gains, as validated by the constructor.
-  const Gains& gains() const noexcept { return gains_; }
-
- private:
-  Gains gains_;
 };
 
 /// @brief The η switch with a noise floor: the escape law on |x3| ≥ threshold √(r² + r_f²),
@@ -148,7 +138,8 @@ struct EscapeGains {
 /// sign of x3, so the lateral offset z3 = (x1 x2 − x3)/2 is smaller than at the start. On D∞,
 /// u = k_e p. Finite for every finite input, and nonzero on D∞.
 template <typename Scalar>
-class EscapeLaw {
+class EscapeLaw : public LawBase<EscapeLaw<Scalar>, IntegratorState<Scalar>,
+                                 IntegratorInput<Scalar>, EscapeGains<Scalar>> {
  public:
   /// @brief The state type.
   using State = IntegratorState<Scalar>;
@@ -158,13 +149,7 @@ class EscapeLaw {
   using Gains = EscapeGains<Scalar>;
 
   /// @throws InvalidParameter if @p gains is invalid.
-  explicit EscapeLaw(const Gains& gains = {}) : gains_(detail::validated(gains)) {}
-
-  /// @param x (x1, x2, x3)
-  /// @return (u1, u2)
-  UNICYCLE_CONTROL_INLINE Input operator()(const State& x) const noexcept {
-    return evaluate(gains_, x);
-  }
+  using EscapeLaw::LawBase::LawBase;
 
   /// @brief The exit point p for @p x (both coordinates finite).
   UNICYCLE_CONTROL_INLINE static Eigen::Matrix<Scalar, 2, 1> exit_point(const Gains& gains,
@@ -261,12 +246,6 @@ class EscapeLaw {
     const Scalar beta = gains.rate * (x[0] * p[1] - x[1] * p[0]) / r;
     return Input((alpha * x[0] - beta * x[1]) / r, (alpha * x[1] + beta * x[0]) / r);
   }
-
-  /// @brief The gains, as validated by the constructor.
-  const Gains& gains() const noexcept { return gains_; }
-
- private:
-  Gains gains_;
 };
 
 UNICYCLE_CONTROL_SCALAR_ALIASES(FlooredInvariantGains);

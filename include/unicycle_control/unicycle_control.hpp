@@ -18,6 +18,7 @@
 #include "unicycle_control/kinematic_controller.hpp"
 #include "unicycle_control/kinematic_laws.hpp"
 #include "unicycle_control/kinematic_model.hpp"
+#include "unicycle_control/law_base.hpp"
 #include "unicycle_control/practical_controller.hpp"
 #include "unicycle_control/practical_laws.hpp"
 #include "unicycle_control/practical_tuning.hpp"
