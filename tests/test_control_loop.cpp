@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "test_support.hpp"
 #include "unicycle_control/control_loop.hpp"
 #include "unicycle_control/differential_drive.hpp"
 #include "unicycle_control/dynamic_controller.hpp"
@@ -20,8 +21,8 @@ using namespace unicycle_control;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDegree = kPi / 180;
+using test_support::kDegree;
+using test_support::kPi;
 
 }  // namespace
 

@@ -22,7 +22,7 @@ using namespace unicycle_control;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using test_support::kPi;
 
 // A rigid motion of the plane applied to a pose: rotate by phi about the origin, then shift.
 Posed moved(const Posed& p, double phi, double tx, double ty) {

@@ -6,6 +6,7 @@
 #include <random>
 #include <vector>
 
+#include "test_support.hpp"
 #include "unicycle_control/control_loop.hpp"
 #include "unicycle_control/goal_latch.hpp"
 #include "unicycle_control/heading_unwrapper.hpp"
@@ -21,8 +22,8 @@ using namespace unicycle_control;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDegree = kPi / 180;
+using test_support::kDegree;
+using test_support::kPi;
 
 }  // namespace
 

@@ -24,7 +24,7 @@ using namespace unicycle_control;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using test_support::kPi;
 
 // ẋ3 = x1 u2 − x2 u1 and ṙ = (x1 u1 + x2 u2) / r under (4).
 double x3_rate(const IntegratorStated& x, const IntegratorInputd& u) {

@@ -20,7 +20,7 @@ using namespace unicycle_control;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using test_support::kPi;
 
 // Positions and headings from a millimetre (and a tenth of a degree) to a metre (and π).
 std::vector<double> offsets() { return {0.0, 1e-3, -1e-3, 1e-2, -3e-2, 0.1, -0.15, 0.3, -1.0}; }

@@ -7,13 +7,14 @@
 #include <limits>
 
 #include "controller_list.hpp"
+#include "test_support.hpp"
 #include "unicycle_control/unicycle_control.hpp"
 
 using namespace unicycle_control;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using test_support::kPi;
 
 // A double in [lo, hi] on a 1e-6 grid, which shrinks towards 0.
 rc::Gen<double> in_range(double lo, double hi) {

@@ -6,6 +6,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "test_support.hpp"
 #include "unicycle_control/control_loop.hpp"
 #include "unicycle_control/detail/power_form_maps.hpp"
 #include "unicycle_control/kinematic_controller.hpp"
@@ -18,7 +19,7 @@ using namespace unicycle_control;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using test_support::kPi;
 
 }  // namespace
 

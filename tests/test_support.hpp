@@ -1,4 +1,4 @@
-// Shared helpers for the unit tests: per-scalar tolerances and seeded random states.
+// Shared helpers for the unit tests: pi, per-scalar tolerances and seeded random states.
 #pragma once
 
 #include <cstdint>
@@ -9,6 +9,10 @@
 #include <Eigen/Core>
 
 namespace test_support {
+
+/// The tests' pi and degree, in double (the library itself uses EIGEN_PI).
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDegree = kPi / 180;
 
 /// Tolerance for results of a few dozen operations on O(1) values.
 template <typename Scalar>
