@@ -65,12 +65,9 @@ struct ControlLoopParams {
 template <typename Controller>
 class ControlLoop {
  public:
-  /// @brief The state type.
-  using State = typename Controller::State;
-  /// @brief The input (command) type.
-  using Input = typename Controller::Input;
-  /// @brief The scalar type (float or double).
-  using Scalar = typename State::Scalar;
+  using State = typename Controller::State;  ///< the controller's: a pose or the dynamic state
+  using Input = typename Controller::Input;  ///< the controller's: (v, ω) or (F, N)
+  using Scalar = typename State::Scalar;     ///< float or double
   /// @brief The input bounds a ControlLoop may apply.
   using Limits = typename Controller::Limits;
 

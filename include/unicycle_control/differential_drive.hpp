@@ -58,8 +58,7 @@ struct DifferentialDriveParams {
 template <typename Scalar>
 class DifferentialDrive {
  public:
-  /// @brief The parameters.
-  using Params = DifferentialDriveParams<Scalar>;
+  using Params = DifferentialDriveParams<Scalar>;  ///< r, b and the wheel limits
 
   /// @throws InvalidParameter if @p params is invalid.
   explicit DifferentialDrive(const Params& params = {}) : params_(detail::validated(params)) {}

@@ -38,21 +38,17 @@ template <typename ScalarType>
 struct DynamicControllerSpec
     : PaperSpecDefaults<ScalarType, DynamicState<ScalarType>, Wrench<ScalarType>,
                         DynamicControllerParams<ScalarType>> {
-  /// @brief The scalar type (float or double).
-  using Scalar = ScalarType;
-  /// @brief The state type.
-  using State = DynamicState<Scalar>;
-  /// @brief The input (command) type.
-  using Input = Wrench<Scalar>;
-  /// @brief The parameters.
-  using Params = DynamicControllerParams<Scalar>;
+  using Scalar = ScalarType;                       ///< float or double
+  using State = DynamicState<Scalar>;              ///< (x, y, θ, v, ω)
+  using Input = Wrench<Scalar>;                    ///< (F, N)
+  using Params = DynamicControllerParams<Scalar>;  ///< gains of (8), (9), η̄, m and I
   /// @brief The input bounds a ControlLoop may apply.
   using Limits = WrenchLimits<Scalar>;
   /// @brief The integrator coordinates the laws act on.
   using Coordinates = DoubleIntegratorState<Scalar>;
-  /// @brief The converging law: (6), (8), or (6) with a noise floor.
+  /// @brief The converging law: (8).
   using InvariantLaw = DynamicInvariantLaw<Scalar>;
-  /// @brief The law on D_η̄: (7), (9), or the escape law.
+  /// @brief The law on D_η̄: (9).
   using SingularityLaw = DynamicSingularityLaw<Scalar>;
 
   /// @brief Where the gains, η̄ and hysteresis are: the parameters themselves.
@@ -67,7 +63,7 @@ struct DynamicControllerSpec
     return detail::double_integrator_from_power_form(z, state);
   }
 
-  /// @brief The robot input for the laws\' input @p u at @p z.
+  /// @brief The robot input for the laws' output @p u at @p z.
 
   UNICYCLE_CONTROL_INLINE static Input input(const PowerForm<Scalar>& z, const State& state,
                                              const IntegratorInput<Scalar>& u,

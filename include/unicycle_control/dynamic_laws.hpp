@@ -56,12 +56,9 @@ class DynamicInvariantLaw
     : public LawBase<DynamicInvariantLaw<Scalar>, DoubleIntegratorState<Scalar>,
                      IntegratorInput<Scalar>, DynamicInvariantGains<Scalar>> {
  public:
-  /// @brief The state type.
-  using State = DoubleIntegratorState<Scalar>;
-  /// @brief The input (command) type.
-  using Input = IntegratorInput<Scalar>;
-  /// @brief The law's gains.
-  using Gains = DynamicInvariantGains<Scalar>;
+  using State = DoubleIntegratorState<Scalar>;  ///< ρ = (x1, x2, x3, ẋ1, ẋ2) of (5)
+  using Input = IntegratorInput<Scalar>;        ///< (u1, u2)
+  using Gains = DynamicInvariantGains<Scalar>;  ///< k1, k2, k3
 
   /// @throws InvalidParameter if @p gains is invalid.
   using DynamicInvariantLaw::LawBase::LawBase;
@@ -84,12 +81,9 @@ class DynamicSingularityLaw
     : public LawBase<DynamicSingularityLaw<Scalar>, DoubleIntegratorState<Scalar>,
                      IntegratorInput<Scalar>, DynamicSingularityGains<Scalar>> {
  public:
-  /// @brief The state type.
-  using State = DoubleIntegratorState<Scalar>;
-  /// @brief The input (command) type.
-  using Input = IntegratorInput<Scalar>;
-  /// @brief The law's gains.
-  using Gains = DynamicSingularityGains<Scalar>;
+  using State = DoubleIntegratorState<Scalar>;    ///< ρ = (x1, x2, x3, ẋ1, ẋ2) of (5)
+  using Input = IntegratorInput<Scalar>;          ///< (u1, u2)
+  using Gains = DynamicSingularityGains<Scalar>;  ///< ks1, ks2, kd
 
   /// @throws InvalidParameter if @p gains is invalid.
   using DynamicSingularityLaw::LawBase::LawBase;

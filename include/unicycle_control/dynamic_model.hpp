@@ -17,10 +17,8 @@ namespace unicycle_control {
 template <typename Scalar>
 class DynamicModel {
  public:
-  /// @brief The state type.
-  using State = DynamicState<Scalar>;
-  /// @brief The input (command) type.
-  using Input = Wrench<Scalar>;
+  using State = DynamicState<Scalar>;  ///< (x, y, θ, v, ω)
+  using Input = Wrench<Scalar>;        ///< (F, N)
 
   /// @throws InvalidParameter if @p params is invalid.
   explicit DynamicModel(const DynamicModelParams<Scalar>& params = {})

@@ -69,8 +69,7 @@ inline constexpr int kMaxSettleUpdates = 64;
 template <typename State>
 class GoalLatch {
  public:
-  /// @brief The scalar type.
-  using Scalar = typename State::Scalar;
+  using Scalar = typename State::Scalar;  ///< float or double
 
   /// @param tolerance the bounds the latest state and the window's mean must both be within
   /// @param settle_updates the window, 1..kMaxSettleUpdates

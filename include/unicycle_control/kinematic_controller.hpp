@@ -34,21 +34,17 @@ template <typename ScalarType>
 struct KinematicControllerSpec
     : PaperSpecDefaults<ScalarType, Pose<ScalarType>, Velocity<ScalarType>,
                         KinematicControllerParams<ScalarType>> {
-  /// @brief The scalar type (float or double).
-  using Scalar = ScalarType;
-  /// @brief The state type.
-  using State = Pose<Scalar>;
-  /// @brief The input (command) type.
-  using Input = Velocity<Scalar>;
-  /// @brief The parameters.
-  using Params = KinematicControllerParams<Scalar>;
+  using Scalar = ScalarType;                         ///< float or double
+  using State = Pose<Scalar>;                        ///< (x, y, θ)
+  using Input = Velocity<Scalar>;                    ///< (v, ω)
+  using Params = KinematicControllerParams<Scalar>;  ///< gains of (6), (7) and η̄
   /// @brief The input bounds a ControlLoop may apply.
   using Limits = VelocityLimits<Scalar>;
   /// @brief The integrator coordinates the laws act on.
   using Coordinates = IntegratorState<Scalar>;
-  /// @brief The converging law: (6), (8), or (6) with a noise floor.
+  /// @brief The converging law: (6).
   using InvariantLaw = KinematicInvariantLaw<Scalar>;
-  /// @brief The law on D_η̄: (7), (9), or the escape law.
+  /// @brief The law on D_η̄: (7).
   using SingularityLaw = KinematicSingularityLaw<Scalar>;
 
   /// @brief Where the gains, η̄ and hysteresis are: the parameters themselves.
@@ -63,7 +59,7 @@ struct KinematicControllerSpec
     return detail::integrator_from_power_form(z);
   }
 
-  /// @brief The robot input for the laws\' input @p u at @p z.
+  /// @brief The robot input for the laws' output @p u at @p z.
 
   UNICYCLE_CONTROL_INLINE static Input input(const PowerForm<Scalar>& z, const State& /*pose*/,
                                              const IntegratorInput<Scalar>& u,

@@ -53,12 +53,9 @@ class KinematicInvariantLaw
     : public LawBase<KinematicInvariantLaw<Scalar>, IntegratorState<Scalar>,
                      IntegratorInput<Scalar>, KinematicInvariantGains<Scalar>> {
  public:
-  /// @brief The state type.
-  using State = IntegratorState<Scalar>;
-  /// @brief The input (command) type.
-  using Input = IntegratorInput<Scalar>;
-  /// @brief The law's gains.
-  using Gains = KinematicInvariantGains<Scalar>;
+  using State = IntegratorState<Scalar>;          ///< (x1, x2, x3) of (3)
+  using Input = IntegratorInput<Scalar>;          ///< (u1, u2)
+  using Gains = KinematicInvariantGains<Scalar>;  ///< k1, k2
 
   /// @throws InvalidParameter if @p gains is invalid.
   using KinematicInvariantLaw::LawBase::LawBase;
@@ -78,12 +75,9 @@ class KinematicSingularityLaw
     : public LawBase<KinematicSingularityLaw<Scalar>, IntegratorState<Scalar>,
                      IntegratorInput<Scalar>, KinematicSingularityGains<Scalar>> {
  public:
-  /// @brief The state type.
-  using State = IntegratorState<Scalar>;
-  /// @brief The input (command) type.
-  using Input = IntegratorInput<Scalar>;
-  /// @brief The law's gains.
-  using Gains = KinematicSingularityGains<Scalar>;
+  using State = IntegratorState<Scalar>;            ///< (x1, x2, x3) of (3)
+  using Input = IntegratorInput<Scalar>;            ///< (u1, u2)
+  using Gains = KinematicSingularityGains<Scalar>;  ///< ks, kp
 
   /// @throws InvalidParameter if @p gains is invalid.
   using KinematicSingularityLaw::LawBase::LawBase;

@@ -13,10 +13,8 @@ namespace unicycle_control {
 template <typename Scalar>
 class KinematicModel {
  public:
-  /// @brief The state type.
-  using State = Pose<Scalar>;
-  /// @brief The input (command) type.
-  using Input = Velocity<Scalar>;
+  using State = Pose<Scalar>;      ///< (x, y, θ)
+  using Input = Velocity<Scalar>;  ///< (v, ω)
 
   /// @brief The pose derivative for forward speed v and turning rate ω.
   /// @param pose (x, y, θ)

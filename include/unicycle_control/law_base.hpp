@@ -20,12 +20,9 @@ namespace unicycle_control {
 template <typename Derived, typename StateType, typename InputType, typename GainsType>
 class LawBase {
  public:
-  /// @brief The state type.
-  using State = StateType;
-  /// @brief The input (command) type.
-  using Input = InputType;
-  /// @brief The law's gains.
-  using Gains = GainsType;
+  using State = StateType;  ///< the coordinates the law acts on
+  using Input = InputType;  ///< (u1, u2)
+  using Gains = GainsType;  ///< validated once, by the constructor
 
   /// @throws InvalidParameter if @p gains is invalid.
   explicit LawBase(const Gains& gains = {}) : gains_(detail::validated(gains)) {}

@@ -121,14 +121,11 @@ struct PracticalSpecCommon {
 template <typename ScalarType>
 struct PracticalKinematicControllerSpec
     : detail::PracticalSpecCommon<PracticalKinematicControllerSpec<ScalarType>, ScalarType> {
-  /// @brief The scalar type (float or double).
-  using Scalar = ScalarType;
-  /// @brief The state type.
-  using State = Pose<Scalar>;
-  /// @brief The input (command) type.
-  using Input = Velocity<Scalar>;
-  /// @brief The parameters.
-  using Params = PracticalKinematicParams<Scalar>;
+  using Scalar = ScalarType;       ///< float or double
+  using State = Pose<Scalar>;      ///< (x, y, θ)
+  using Input = Velocity<Scalar>;  ///< (v, ω)
+  using Params =
+      PracticalKinematicParams<Scalar>;  ///< the floored (6), the escape, η̄ and the bounds
   /// @brief The input bounds a ControlLoop may apply.
   using Limits = VelocityLimits<Scalar>;
   // Coordinates, InvariantLaw, SingularityLaw, coordinates(), select_law() (the η switch with
@@ -140,7 +137,7 @@ struct PracticalKinematicControllerSpec
   /// @brief As switched(const Params&), to set them.
   static Params& switched(Params& params) noexcept { return params; }
 
-  /// @brief The robot input for the laws\' input @p u at @p z.
+  /// @brief The robot input for the laws' output @p u at @p z.
 
   UNICYCLE_CONTROL_INLINE static Input input(const PowerForm<Scalar>& z, const State& /*pose*/,
                                              const IntegratorInput<Scalar>& u,
@@ -208,14 +205,11 @@ struct PracticalDynamicParams {
 template <typename ScalarType>
 struct PracticalDynamicControllerSpec
     : detail::PracticalSpecCommon<PracticalDynamicControllerSpec<ScalarType>, ScalarType> {
-  /// @brief The scalar type (float or double).
-  using Scalar = ScalarType;
-  /// @brief The state type.
-  using State = DynamicState<Scalar>;
-  /// @brief The input (command) type.
-  using Input = Wrench<Scalar>;
-  /// @brief The parameters.
-  using Params = PracticalDynamicParams<Scalar>;
+  using Scalar = ScalarType;           ///< float or double
+  using State = DynamicState<Scalar>;  ///< (x, y, θ, v, ω)
+  using Input = Wrench<Scalar>;        ///< (F, N)
+  using Params =
+      PracticalDynamicParams<Scalar>;  ///< the kinematic reference's, m, I, bandwidths, bounds
   /// @brief The input bounds a ControlLoop may apply.
   using Limits = WrenchLimits<Scalar>;
   // Coordinates, the laws, coordinates(), select_law() and start_heading() (on the pose): as
@@ -230,7 +224,7 @@ struct PracticalDynamicControllerSpec
     return params.kinematic;
   }
 
-  /// @brief The robot input for the laws\' input @p u at @p z.
+  /// @brief The robot input for the laws' output @p u at @p z.
 
   UNICYCLE_CONTROL_INLINE static Input input(const PowerForm<Scalar>& z, const State& state,
                                              const IntegratorInput<Scalar>& u,

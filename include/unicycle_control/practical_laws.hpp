@@ -141,12 +141,9 @@ template <typename Scalar>
 class EscapeLaw : public LawBase<EscapeLaw<Scalar>, IntegratorState<Scalar>,
                                  IntegratorInput<Scalar>, EscapeGains<Scalar>> {
  public:
-  /// @brief The state type.
-  using State = IntegratorState<Scalar>;
-  /// @brief The input (command) type.
-  using Input = IntegratorInput<Scalar>;
-  /// @brief The law's gains.
-  using Gains = EscapeGains<Scalar>;
+  using State = IntegratorState<Scalar>;  ///< (x1, x2, x3) of (3)
+  using Input = IntegratorInput<Scalar>;  ///< (u1, u2)
+  using Gains = EscapeGains<Scalar>;      ///< k_e, η_e, a_max, L
 
   /// @throws InvalidParameter if @p gains is invalid.
   using EscapeLaw::LawBase::LawBase;

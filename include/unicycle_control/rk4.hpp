@@ -30,8 +30,6 @@ UNICYCLE_CONTROL_INLINE State rk4_step(Rhs&& f, const typename State::Scalar& t,
   static_assert(State::SizeAtCompileTime != Eigen::Dynamic,
                 "rk4_step: the state must be a fixed-size Eigen vector");
   static_assert(State::ColsAtCompileTime == 1, "rk4_step: the state must be a column vector");
-  /// @brief The scalar type (float, double, or a custom one such as Eigen::AutoDiffScalar:
-  /// tests/test_autodiff.cpp).
   using Scalar = typename State::Scalar;
   using Coefficients = std::array<Scalar, static_cast<std::size_t>(State::SizeAtCompileTime)>;
   using Indices = std::make_index_sequence<static_cast<std::size_t>(State::SizeAtCompileTime)>;

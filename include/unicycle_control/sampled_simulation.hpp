@@ -81,11 +81,8 @@ typename Model::State run_sampled(
     const Model& model, Loop& loop, const typename Model::State& initial,
     const SampledSimulationOptions<typename Model::State::Scalar>& options, Measure&& measure,
     Actuate&& actuate, Observe&& observe) {
-  /// @brief The state type.
   using State = typename Model::State;
-  /// @brief The input (command) type.
   using Input = typename Model::Input;
-  /// @brief The scalar type (float or double).
   using Scalar = typename State::Scalar;
   static_assert(std::is_same_v<State, typename Loop::State>,
                 "run_sampled: the loop must act on the model's state type");

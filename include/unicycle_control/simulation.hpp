@@ -37,8 +37,7 @@ struct SimulationOptions {
 /// @brief A recorded closed-loop run.
 template <typename State, typename Input>
 struct Trajectory {
-  /// @brief The scalar type (float or double).
-  using Scalar = typename State::Scalar;
+  using Scalar = typename State::Scalar;      ///< float or double
   std::vector<Record<State, Input>> samples;  ///< in time order, samples.front().t = 0
 
   /// @brief The number of changes of the active law over the run.
@@ -83,7 +82,6 @@ template <typename Model, typename Controller>
 UNICYCLE_CONTROL_INLINE StepResult<typename Model::State, typename Model::Input> closed_loop_step(
     const Model& model, const Controller& controller, const typename Model::State& state,
     const typename Model::State::Scalar& t, const typename Model::State::Scalar& dt) {
-  /// @brief The state type.
   using State = typename Model::State;
   static_assert(std::is_same_v<State, typename Controller::State>,
                 "closed_loop_step: the controller must act on the model's state type");
@@ -113,11 +111,8 @@ typename Model::State run_continuous_steps(
     const Model& model, const Controller& controller, const typename Model::State& initial,
     const SimulationOptions<typename Model::State::Scalar>& options, long steps,
     Observe&& observe) {
-  /// @brief The state type.
   using State = typename Model::State;
-  /// @brief The input (command) type.
   using Input = typename Model::Input;
-  /// @brief The scalar type (float or double).
   using Scalar = typename State::Scalar;
   State state = initial;
   for (long k = 0; k < steps; ++k) {
@@ -165,9 +160,7 @@ template <typename Model, typename Controller>
 Trajectory<typename Model::State, typename Model::Input> simulate(
     const Model& model, const Controller& controller, const typename Model::State& initial,
     const SimulationOptions<typename Model::State::Scalar>& options) {
-  /// @brief The state type.
   using State = typename Model::State;
-  /// @brief The input (command) type.
   using Input = typename Model::Input;
   options.validate();
   const long steps = detail::checked_step_count("SimulationOptions::dt", options.dt,

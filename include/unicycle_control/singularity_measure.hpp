@@ -24,8 +24,6 @@ inline constexpr double kDefaultEtaBar = 3.0;
 /// @param x (x1, x2, x3) or ρ = (x1, x2, x3, ẋ1, ẋ2)
 template <typename Derived>
 typename Derived::Scalar singularity_measure(const Eigen::MatrixBase<Derived>& x) {
-  /// @brief The scalar type (float, double, or a custom one such as Eigen::AutoDiffScalar:
-  /// tests/test_autodiff.cpp).
   using Scalar = typename Derived::Scalar;
   using std::abs;
   using std::sqrt;
@@ -52,8 +50,6 @@ typename Derived::Scalar singularity_measure(const Eigen::MatrixBase<Derived>& x
 template <typename Derived>
 UNICYCLE_CONTROL_INLINE Law select_law(const Eigen::MatrixBase<Derived>& x,
                                        const typename Derived::Scalar& eta_bar) {
-  /// @brief The scalar type (float, double, or a custom one such as Eigen::AutoDiffScalar:
-  /// tests/test_autodiff.cpp).
   using Scalar = typename Derived::Scalar;
   using std::abs;
   using std::sqrt;

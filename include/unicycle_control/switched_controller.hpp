@@ -67,15 +67,11 @@ struct PaperSpecDefaults {
 template <typename ControllerSpec>
 class SwitchedController {
  public:
-  using Spec = ControllerSpec;  ///< what this controller is for (see above)
-  /// @brief The scalar type (float or double).
-  using Scalar = typename Spec::Scalar;
-  /// @brief The state type.
-  using State = typename Spec::State;
-  /// @brief The input (command) type.
-  using Input = typename Spec::Input;
-  /// @brief The parameters.
-  using Params = typename Spec::Params;
+  using Spec = ControllerSpec;           ///< what this controller is for (see above)
+  using Scalar = typename Spec::Scalar;  ///< float or double
+  using State = typename Spec::State;    ///< the Spec's: a pose or the dynamic state
+  using Input = typename Spec::Input;    ///< the Spec's: (v, ω) or (F, N)
+  using Params = typename Spec::Params;  ///< the Spec's, validated once
   /// @brief The input bounds a ControlLoop may apply.
   using Limits = typename Spec::Limits;
   /// @brief The integrator coordinates the laws act on.

@@ -16,12 +16,9 @@ namespace unicycle_control {
 template <typename InvariantLaw, typename SingularityLaw>
 class SwitchedLaw {
  public:
-  /// @brief The state type.
-  using State = typename InvariantLaw::State;
-  /// @brief The input (command) type.
-  using Input = typename InvariantLaw::Input;
-  /// @brief The scalar type (float or double).
-  using Scalar = typename State::Scalar;
+  using State = typename InvariantLaw::State;  ///< both laws' coordinates
+  using Input = typename InvariantLaw::Input;  ///< (u1, u2)
+  using Scalar = typename State::Scalar;       ///< float or double
   static_assert(std::is_same_v<State, typename SingularityLaw::State>,
                 "SwitchedLaw: both laws must act on the same state type");
   static_assert(std::is_same_v<Input, typename SingularityLaw::Input>,

@@ -24,8 +24,6 @@ namespace unicycle_control {
 template <typename Derived>
 UNICYCLE_CONTROL_INLINE PowerForm<typename Derived::Scalar> to_power_form(
     const Eigen::MatrixBase<Derived>& pose, const HeadingTrig<typename Derived::Scalar>& heading) {
-  /// @brief The scalar type (float, double, or a custom one such as Eigen::AutoDiffScalar:
-  /// tests/test_autodiff.cpp).
   using Scalar = typename Derived::Scalar;
   const Scalar x = pose[state_index::kX];
   const Scalar y = pose[state_index::kY];
@@ -39,8 +37,6 @@ UNICYCLE_CONTROL_INLINE PowerForm<typename Derived::Scalar> to_power_form(
 template <typename Derived>
 UNICYCLE_CONTROL_INLINE PowerForm<typename Derived::Scalar> to_power_form(
     const Eigen::MatrixBase<Derived>& pose) {
-  /// @brief The scalar type (float, double, or a custom one such as Eigen::AutoDiffScalar:
-  /// tests/test_autodiff.cpp).
   using Scalar = typename Derived::Scalar;
   return to_power_form(pose, HeadingTrig<Scalar>::of(pose[state_index::kTheta]));
 }

@@ -72,21 +72,18 @@ template <typename ScalarType>
 struct TrackedKinematicControllerSpec
     : PaperSpecDefaults<ScalarType, DynamicState<ScalarType>, Wrench<ScalarType>,
                         VelocityTrackingParams<ScalarType>> {
-  /// @brief The scalar type (float or double).
-  using Scalar = ScalarType;
-  /// @brief The state type.
-  using State = DynamicState<Scalar>;
-  /// @brief The input (command) type.
-  using Input = Wrench<Scalar>;
-  /// @brief The parameters.
-  using Params = VelocityTrackingParams<Scalar>;
+  using Scalar = ScalarType;           ///< float or double
+  using State = DynamicState<Scalar>;  ///< (x, y, θ, v, ω)
+  using Input = Wrench<Scalar>;        ///< (F, N)
+  using Params =
+      VelocityTrackingParams<Scalar>;  ///< the kinematic controller's and the tracking gains
   /// @brief The input bounds a ControlLoop may apply.
   using Limits = WrenchLimits<Scalar>;
   /// @brief The integrator coordinates the laws act on.
   using Coordinates = IntegratorState<Scalar>;
-  /// @brief The converging law: (6), (8), or (6) with a noise floor.
+  /// @brief The converging law: (6), tracked.
   using InvariantLaw = KinematicInvariantLaw<Scalar>;
-  /// @brief The law on D_η̄: (7), (9), or the escape law.
+  /// @brief The law on D_η̄: (7), tracked.
   using SingularityLaw = KinematicSingularityLaw<Scalar>;
 
   /// @brief Where the gains, η̄ and hysteresis are: the tracked controller's parameters.
@@ -105,7 +102,7 @@ struct TrackedKinematicControllerSpec
     return detail::integrator_from_power_form(z);
   }
 
-  /// @brief The robot input for the laws\' input @p u at @p z.
+  /// @brief The robot input for the laws' output @p u at @p z.
 
   UNICYCLE_CONTROL_INLINE static Input input(const PowerForm<Scalar>& z, const State& state,
                                              const IntegratorInput<Scalar>& u,
