@@ -11,6 +11,7 @@
 #include "unicycle_control/heading_trig.hpp"
 #include "unicycle_control/singularity_measure.hpp"
 #include "unicycle_control/state.hpp"
+#include "unicycle_control/switched_law.hpp"
 #include "unicycle_control/transforms.hpp"
 
 namespace unicycle_control {
@@ -167,8 +168,8 @@ class SwitchedController {
 
   UNICYCLE_CONTROL_INLINE typename InvariantLaw::Input evaluate(
       Law law, const Coordinates& x) const noexcept {
-    return law == Law::kInvariant ? InvariantLaw::evaluate(switched().invariant, x)
-                                  : SingularityLaw::evaluate(switched().singularity, x);
+    return switched_input<InvariantLaw, SingularityLaw>(law, switched().invariant,
+                                                        switched().singularity, x);
   }
 
   UNICYCLE_CONTROL_INLINE ControlOutput<Input> compute_at(const State& state,

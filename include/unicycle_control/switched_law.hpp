@@ -3,16 +3,35 @@
 #pragma once
 
 #include <type_traits>
-#include "unicycle_control/detail/inline.hpp"
 
+#include "unicycle_control/detail/inline.hpp"
 #include "unicycle_control/detail/validation.hpp"
 #include "unicycle_control/singularity_measure.hpp"
 #include "unicycle_control/state.hpp"
 
 namespace unicycle_control {
 
+/// @brief The input of the law @p law selects at @p x: the η switch's one evaluation, shared by
+/// SwitchedLaw and every SwitchedController (which selects @p law by select_law() and
+/// switch_threshold(), or its Spec's floored rule).
+/// @tparam InvariantLaw the law on |η| < η̄, on LawBase (a static `evaluate(gains, x)`)
+/// @tparam SingularityLaw the law on D_η̄, likewise
+/// @param law the law selected
+/// @param invariant the invariant law's gains (validated)
+/// @param singularity the singularity law's gains (validated)
+/// @param x the coordinates both laws act on
+template <typename InvariantLaw, typename SingularityLaw>
+UNICYCLE_CONTROL_INLINE typename InvariantLaw::Input switched_input(
+    Law law, const typename InvariantLaw::Gains& invariant,
+    const typename SingularityLaw::Gains& singularity,
+    const typename InvariantLaw::State& x) noexcept {
+  return law == Law::kInvariant ? InvariantLaw::evaluate(invariant, x)
+                                : SingularityLaw::evaluate(singularity, x);
+}
+
 /// @brief Combines an invariant-manifold law and a singularity law with the paper's memoryless
-/// switch on η (Props. 3.2, 3.3, 3.5). Works on the integrator (4) or double integrator (5).
+/// switch on η (Props. 3.2, 3.3, 3.5). Works on the integrator (4) or double integrator (5),
+/// with any two laws on LawBase (the library's six, or your own).
 template <typename InvariantLaw, typename SingularityLaw>
 class SwitchedLaw {
  public:
@@ -47,7 +66,8 @@ class SwitchedLaw {
 
   /// @brief The output of the given @p law at @p x.
   UNICYCLE_CONTROL_INLINE Input evaluate(Law law, const State& x) const noexcept {
-    return law == Law::kInvariant ? invariant_(x) : singularity_(x);
+    return switched_input<InvariantLaw, SingularityLaw>(law, invariant_.gains(),
+                                                        singularity_.gains(), x);
   }
 
   /// @brief The switched control: evaluate(select(x), x).
