@@ -113,27 +113,7 @@ if(PROJECT_IS_TOP_LEVEL)
 endif()
 
 if(UNICYCLE_CONTROL_BUILD_TESTS OR UNICYCLE_CONTROL_BUILD_EXAMPLES)
-  # Our own binaries compile as ISO C++17 (-std=c++17, not the compiler's gnu++ default), so
-  # clang-tidy and every compiler see the same language.
-  set(CMAKE_CXX_STANDARD 17)
-  set(CMAKE_CXX_STANDARD_REQUIRED ON)
-  set(CMAKE_CXX_EXTENSIONS OFF)
-  # Warnings are errors (and sanitizers, if asked) for the project's own tests and examples
-  # only, never for consumers.
-  add_library(unicycle_control_dev_options INTERFACE)
-  target_compile_options(unicycle_control_dev_options INTERFACE -Wall -Wextra -Wpedantic -Werror
-    # GCC 12 reports Eigen 3.4.0's SSE packet loads on 3-float vectors as out of bounds after
-    # inlining: a known false positive (Sophus #531, gtsam #1978), not a bug of this library.
-    $<$<CXX_COMPILER_ID:GNU>:-Wno-array-bounds>)
-  if(UNICYCLE_CONTROL_SANITIZE)
-    # UBSan leaves 1.0 / 0.0 and out-of-range float-to-integer casts alone by default:
-    # float-divide-by-zero and float-cast-overflow make them errors.
-    set(sanitizers -fsanitize=address,undefined,float-divide-by-zero,float-cast-overflow
-      -fno-sanitize-recover=all
-      -fno-omit-frame-pointer)
-    target_compile_options(unicycle_control_dev_options INTERFACE ${sanitizers})
-    target_link_options(unicycle_control_dev_options INTERFACE ${sanitizers})
-  endif()
+  include(cmake/dev_options.cmake)
 endif()
 
 # The studies (compare, sweep, robustness; their own CMake project) and the examples and

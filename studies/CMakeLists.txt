@@ -9,12 +9,7 @@ project(unicycle_control_studies LANGUAGES CXX)
 
 if(PROJECT_IS_TOP_LEVEL)
   find_package(unicycle_control 0.2 REQUIRED)
-  set(CMAKE_CXX_STANDARD 17)
-  set(CMAKE_CXX_STANDARD_REQUIRED ON)
-  set(CMAKE_CXX_EXTENSIONS OFF)
-  add_library(unicycle_control_dev_options INTERFACE)
-  target_compile_options(unicycle_control_dev_options INTERFACE -Wall -Wextra -Wpedantic -Werror
-    $<$<CXX_COMPILER_ID:GNU>:-Wno-array-bounds>)
+  include(${CMAKE_CURRENT_LIST_DIR}/../cmake/dev_options.cmake)
 endif()
 
 # The command lines are CLI11's (Debian: libcli11-dev); the library does not use it.
