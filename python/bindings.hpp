@@ -82,6 +82,21 @@ struct IsOptional : std::false_type {};
 template <typename T>
 struct IsOptional<std::optional<T>> : std::true_type {};
 
+/// What a field of type M takes, for error messages: "a float", "an int", "a bool", or "a"
+/// and the bound class's name.
+template <typename M>
+std::string expected_type() {
+  if constexpr (std::is_same_v<M, bool>) {
+    return "a bool";
+  } else if constexpr (std::is_floating_point_v<M>) {
+    return "a float";
+  } else if constexpr (std::is_integral_v<M>) {
+    return "an int";
+  } else {
+    return "a " + py::str(py::type::of<M>().attr("__name__")).cast<std::string>();
+  }
+}
+
 /// Binds T's fields as attributes, a keyword-only constructor whose defaults are T{}'s (the C++
 /// defaults, Table 1's where the paper gives them), a repr that shows every field, equality,
 /// copies and pickling by value, and validate().
@@ -100,14 +115,45 @@ py::class_<T>& def_fields(py::class_<T>& cls, const Field<T, Ms>&... fields) {
       // An optional struct reads as the stored struct itself (edits reach the parent), or None.
       using Value = typename Member::value_type;
       const auto member = f.member;
+      const std::string where = py::str(cls.attr("__name__")).cast<std::string>() + "." + f.name;
       cls.def_property(
           f.name,
           py::cpp_function(
               [member](T& self) -> Value* { return (self.*member) ? &*(self.*member) : nullptr; },
               py::return_value_policy::reference_internal),
-          [member](T& self, const Member& value) { self.*member = value; }, f.doc);
+          [member, where](T& self, const py::object& value) {
+            if (value.is_none()) {
+              self.*member = std::nullopt;
+              return;
+            }
+            try {
+              self.*member = value.cast<Value>();
+            } catch (const py::cast_error&) {
+              throw py::type_error(
+                  where + " must be " + expected_type<Value>() + " or None, got " +
+                  py::str(py::type::of(value).attr("__name__")).cast<std::string>());
+            }
+          },
+          f.doc);
     } else {
-      cls.def_readwrite(f.name, f.member, f.doc);
+      // A setter that names the field and the type it wants (pybind11's own error lists the
+      // overloads of an anonymous function): PracticalKinematicParams.eta_bar must be a float.
+      const auto member = f.member;
+      const std::string where = py::str(cls.attr("__name__")).cast<std::string>() + "." + f.name;
+      cls.def_property(
+          f.name,
+          py::cpp_function([member](T& self) -> Member& { return self.*member; },
+                           py::return_value_policy::reference_internal),
+          [member, where](T& self, const py::object& value) {
+            try {
+              self.*member = value.cast<Member>();
+            } catch (const py::cast_error&) {
+              throw py::type_error(
+                  where + " must be " + expected_type<Member>() + ", got " +
+                  py::str(py::type::of(value).attr("__name__")).cast<std::string>());
+            }
+          },
+          f.doc);
     }
   };
   (def_one(fields), ...);

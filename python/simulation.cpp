@@ -4,6 +4,8 @@
 #include <variant>
 #include <vector>
 
+#include <tuple>
+
 #include "bindings.hpp"
 #include "loops.hpp"
 
@@ -91,6 +93,17 @@ void def_simulate_sampled(py::module_& m) {
       [](const Model& model, AnyLoop& loop, const py::object& initial,
          const SampledSimulationOptionsd& options, const py::object& measure,
          const py::object& actuate) {
+        // Hooks are checked before the run, by name: a string given as measure would otherwise
+        // fail at the first update with "'str' object is not callable".
+        for (const auto& [name, hook, signature] :
+             {std::tuple{"measure", &measure, "measure(t, state) -> measured state"},
+              std::tuple{"actuate", &actuate, "actuate(t, state, command) -> applied input"}}) {
+          if (!hook->is_none() && !PyCallable_Check(hook->ptr())) {
+            throw py::type_error(std::string("simulate_sampled(): ") + name +
+                                 " must be callable, " + signature + ", or None; got " +
+                                 py::str(py::type::of(*hook).attr("__name__")).cast<std::string>());
+          }
+        }
         return std::visit(
             [&](auto& any) -> Trajectory {
               using Loop = std::decay_t<decltype(any)>;

@@ -64,3 +64,74 @@ def test_finite_input_gives_finite_output_for_every_controller():
             state[rng.random(c.state_size) < 0.3] = 0.0  # often on the singular set
             out = c.compute(state)
             assert np.all(np.isfinite(out.input)), (type(c).__name__, state)
+
+
+# Every field of every parameter struct, set to a value of the wrong type: a TypeError naming the
+# struct, the field and the type it takes, and the field keeps its value.
+STRUCTS = [uc.KinematicInvariantGains, uc.DynamicControllerParams, uc.PracticalKinematicParams,
+           uc.PracticalDynamicParams, uc.ControlLoopParams, uc.GoalTolerance, uc.SafetyGuard,
+           uc.VelocityTrackingParams, uc.DifferentialDriveParams, uc.KinematicRobot,
+           uc.DynamicRobot, uc.SampledSimulationOptions, uc.WrenchLimits]
+
+
+def fields(struct):
+    return [name for name in dir(struct)
+            if isinstance(getattr(struct, name), property) and not name.startswith("_")]
+
+
+@pytest.mark.parametrize("struct", STRUCTS, ids=lambda s: s.__name__)
+def test_setting_a_field_to_a_wrong_type_names_the_field(struct):
+    names = fields(struct)
+    assert names, f"{struct.__name__} has no fields to check"
+    for name in names:
+        params = struct()
+        before = repr(getattr(params, name))
+        for wrong in ("x", object()):
+            with pytest.raises(TypeError) as error:
+                setattr(params, name, wrong)
+            message = str(error.value)
+            assert message.startswith(f"{struct.__name__}.{name} must be "), message
+            assert message.endswith(f"got {type(wrong).__name__}"), message
+            assert repr(getattr(params, name)) == before
+
+
+def test_field_errors_say_what_the_field_takes():
+    with pytest.raises(TypeError, match=r"^PracticalKinematicParams\.eta_bar must be a float, "
+                                        r"got NoneType$"):
+        uc.PracticalKinematicParams().eta_bar = None
+    with pytest.raises(TypeError, match=r"^ControlLoopParams\.settle_updates must be an int, "
+                                        r"got float$"):
+        uc.ControlLoopParams().settle_updates = 2.5
+    with pytest.raises(TypeError, match=r"^ControlLoopParams\.safety must be a SafetyGuard or "
+                                        r"None, got str$"):
+        uc.ControlLoopParams().safety = "on"
+    p = uc.ControlLoopParams()
+    p.settle_updates = 3  # the right types still go in, nested edits still reach the parent
+    p.safety = uc.SafetyGuard()
+    p.safety.max_distance_ratio = 4.0
+    p.tolerance.position = 0.02
+    assert (p.settle_updates, p.safety.max_distance_ratio, p.tolerance.position) == (3, 4.0, 0.02)
+    p.safety = None
+    assert p.safety is None
+
+
+@pytest.mark.parametrize("hook", ["measure", "actuate"])
+def test_a_hook_that_is_not_callable_is_named_before_the_run(hook):
+    loop = uc.ControlLoop(uc.KinematicControllerParams())
+    with pytest.raises(TypeError, match=rf"^simulate_sampled\(\): {hook} must be callable, .* "
+                                        r"or None; got str$"):
+        uc.simulate_sampled(uc.KinematicModel(), loop, POSE, **{hook: "abc"})
+    assert loop.switch_count == 0 and not loop.goal_reached  # the loop was not run
+
+
+def test_without_numpy_the_import_says_so(request):
+    import subprocess
+    import sys
+    module_dir = request.config.getoption("--module-dir")
+    code = ("import sys; sys.modules['numpy'] = None; sys.path.insert(0, sys.argv[1]); "
+            "import unicycle_control")
+    result = subprocess.run([sys.executable, "-c", code, module_dir], capture_output=True,
+                            text=True, timeout=60)
+    assert result.returncode != 0
+    assert "ImportError: unicycle_control needs NumPy" in result.stderr, result.stderr
+    assert "python3-numpy" in result.stderr
