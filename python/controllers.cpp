@@ -75,7 +75,11 @@ void bind_controller(py::module_& m, const char* name, const char* doc) {
       .def(py::pickle([](const Controller& c) { return py::make_tuple(c.params()); },
                       [](const py::tuple& state) {
                         return Controller(state[0].cast<typename Controller::Params>());
-                      }));
+                      }))
+      .def("__repr__", [name](const Controller& c) {
+        return std::string(name) + "(" +
+               py::repr(py::cast(c.params())).template cast<std::string>() + ")";
+      });
   // Sizes as class attributes (a static property cannot carry a docstring).
   cls.attr("state_size") = kStateSize<Controller>;
   cls.attr("input_size") = 2;
@@ -219,7 +223,33 @@ void bind_controllers(py::module_& m) {
                 },
                 l.loop);
           },
-          "3 (pose) or 5 (dynamic state)");
+          "3 (pose) or 5 (dynamic state)")
+      .def("__repr__",
+           [](const AnyLoop& l) {
+             return std::visit(
+                 [](const auto& a) {
+                   const auto g = a.goal();
+                   return "ControlLoop(" +
+                          py::str(py::type::of(py::cast(a.controller())).attr("__name__"))
+                              .cast<std::string>() +
+                          ", goal=(" + py::repr(py::float_(g[0])).cast<std::string>() + ", " +
+                          py::repr(py::float_(g[1])).cast<std::string>() + ", " +
+                          py::repr(py::float_(g[2])).cast<std::string>() +
+                          "), law=" + py::str(py::cast(a.law())).cast<std::string>() +
+                          ", status=" + py::str(py::cast(a.status())).cast<std::string>() +
+                          ", switch_count=" + std::to_string(a.switch_count()) + ")";
+                 },
+                 l.loop);
+           })
+      // The run state (the heading unwound so far, the goal latch's window, the safety
+      // monitor's reference) is C++ state with no Python form; say so, and what to send instead.
+      .def("__reduce__", [](const AnyLoop&) -> py::object {
+        throw py::type_error(
+            "a ControlLoop does not pickle: its run state (the unwound heading, the goal latch's "
+            "window, the safety monitor) lives in C++. Send loop.controller.params, loop.params "
+            "and loop.goal instead, and build ControlLoop(controller_params, params) there, then "
+            "set_goal(goal)");
+      });
 }
 
 }  // namespace unicycle_control::python

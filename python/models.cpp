@@ -22,6 +22,7 @@ void bind_models(py::module_& m) {
   kinematic.def(py::init<>())
       .def(py::pickle([](const KinematicModeld&) { return py::tuple(); },
                       [](const py::tuple&) { return KinematicModeld(); }))
+      .def("__repr__", [](const KinematicModeld&) { return std::string("KinematicModel()"); })
       .def(
           "derivative",
           [](const KinematicModeld& model, const py::object& pose, const py::object& velocity) {
@@ -47,6 +48,10 @@ void bind_models(py::module_& m) {
           },
           py::arg("state"), py::arg("wrench"), "d(x, y, theta, v, omega)/dt for the input (F, N).")
       .def_property_readonly("params", &DynamicModeld::params, "m and I (a copy)")
+      .def("__repr__",
+           [](const DynamicModeld& model) {
+             return "DynamicModel(" + py::repr(py::cast(model.params())).cast<std::string>() + ")";
+           })
       .def(py::pickle([](const DynamicModeld& model) { return py::make_tuple(model.params()); },
                       [](const py::tuple& state) {
                         return DynamicModeld(state[0].cast<DynamicModelParamsd>());
@@ -95,7 +100,10 @@ void bind_models(py::module_& m) {
       .def_property_readonly("params", &DD::params, "the geometry and limits (a copy)")
       .def(py::pickle(
           [](const DD& d) { return py::make_tuple(d.params()); },
-          [](const py::tuple& state) { return DD(state[0].cast<DifferentialDriveParamsd>()); }));
+          [](const py::tuple& state) { return DD(state[0].cast<DifferentialDriveParamsd>()); }))
+      .def("__repr__", [](const DD& d) {
+        return "DifferentialDrive(" + py::repr(py::cast(d.params())).cast<std::string>() + ")";
+      });
 
   // Section III: the coordinates (3) and the inputs of the (double) integrator.
   m.def(

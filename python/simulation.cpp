@@ -181,6 +181,17 @@ void bind_simulation(py::module_& m) {
           },
           "t [s] of the first record of each new law")
       .def("__len__", [](const Trajectory& tr) { return tr.t.shape(0); })
+      .def("__repr__",
+           [](const py::object& self) {
+             const auto& tr = self.cast<const Trajectory&>();
+             const py::ssize_t n = tr.t.shape(0);
+             const double end = n > 0 ? tr.t.unchecked<1>()(n - 1) : 0.0;
+             return "Trajectory(" + std::to_string(n) + " records, t 0.." +
+                    py::repr(py::float_(end)).cast<std::string>() + " s, state size " +
+                    std::to_string(tr.state.ndim() == 2 ? tr.state.shape(1) : 0) +
+                    ", switch_count=" + py::str(self.attr("switch_count")).cast<std::string>() +
+                    ")";
+           })
       .def(py::pickle(  // a worker process's result, back through multiprocessing
           [](const Trajectory& tr) {
             return py::make_tuple(tr.t, tr.state, tr.command, tr.applied, tr.law, tr.status);

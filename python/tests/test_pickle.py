@@ -5,6 +5,7 @@ import multiprocessing
 import pickle
 
 import numpy as np
+import pytest
 import unicycle_control as uc
 
 PARAMETER_STRUCTS = [cls for _, cls in inspect.getmembers(uc, inspect.isclass)
@@ -54,3 +55,44 @@ def test_a_pool_of_workers_gives_what_one_process_gives():
         for name in ("t", "state", "command", "applied", "law", "status"):
             np.testing.assert_array_equal(getattr(run, name), getattr(local, name))
         assert run.switch_count == local.switch_count
+
+
+# repr: every model and controller shows what it was built from, and reads back as Python.
+BUILT = [uc.KinematicModel(), uc.DynamicModel(uc.DynamicModelParams(mass=12.0, inertia=3.0)),
+         uc.KinematicController(), uc.DynamicController(), uc.TrackedKinematicController(),
+         uc.PracticalKinematicController(uc.tune_practical(uc.KinematicRobot(max_speed=0.5))),
+         uc.PracticalDynamicController()]
+
+
+@pytest.mark.parametrize("thing", BUILT, ids=lambda t: type(t).__name__)
+def test_repr_of_models_and_controllers_rebuilds_them(thing):
+    text = repr(thing)
+    assert text.startswith(type(thing).__name__ + "(")
+    again = eval(text, vars(uc))  # noqa: S307 - our own repr, into our own namespace
+    assert type(again) is type(thing)
+    if hasattr(thing, "params"):
+        assert again.params == thing.params
+
+
+def test_repr_of_drive_loop_and_trajectory_say_what_they_hold():
+    drive = uc.DifferentialDrive(uc.DifferentialDriveParams(wheel_radius=0.07))
+    assert repr(drive).startswith("DifferentialDrive(DifferentialDriveParams(wheel_radius=0.07,")
+    loop = uc.ControlLoop(uc.PracticalKinematicParams(), uc.practical_loop_params())
+    loop.set_goal([1.0, 2.0, 0.5])
+    assert repr(loop).startswith("ControlLoop(PracticalKinematicController, goal=(1.0, 2.0, 0.5),")
+    run = uc.simulate(uc.KinematicModel(), uc.KinematicController(), [0, 2, 0],
+                      uc.SimulationOptions(duration=2))
+    assert repr(run) == f"Trajectory({len(run)} records, t 0..2.0 s, state size 3, switch_count=1)"
+
+
+def test_a_control_loop_refuses_to_pickle_and_says_what_to_send():
+    loop = uc.ControlLoop(uc.DynamicControllerParams(), uc.ControlLoopParams(settle_updates=2))
+    loop.set_goal([1.0, 0.0, 0.0])
+    with pytest.raises(TypeError, match=r"loop\.controller\.params, loop\.params and loop\.goal"):
+        pickle.dumps(loop)
+    # What it says to send is enough to build the same loop again.
+    sent = pickle.loads(pickle.dumps((loop.controller.params, loop.params, loop.goal)))
+    again = uc.ControlLoop(sent[0], sent[1])
+    again.set_goal(sent[2])
+    state = [0.3, -0.4, 0.2, 0.0, 0.0]
+    assert np.array_equal(again.update(0.0, state).command, loop.update(0.0, state).command)
