@@ -200,6 +200,25 @@ TEST_CASE("escape law grows r and never grows the magnitude of x3", "[practical]
   CHECK(u == g.rate * EscapeLawd::exit_point(g, IntegratorStated(0, 0, 3)));
 }
 
+TEST_CASE("escape exit distance is the distance between the two poses the inverse map gives",
+          "[practical]") {
+  // exit_distance() works in the power form; the truth here is pose_from_integrator() (the
+  // inverse of (3)) of the robot's x and of the exit point's (p1, p2, x3).
+  EscapeGainsd g;
+  g.eta_exit = 1.7;
+  g.max_heading_change = 1.2;
+  std::mt19937_64 gen(41);
+  std::uniform_real_distribution<double> u(-3.0, 3.0);
+  for (int i = 0; i < 2000; ++i) {
+    const IntegratorStated x(u(gen), u(gen), 4 * u(gen));
+    const Eigen::Vector2d p = EscapeLawd::exit_point(g, x);
+    const Posed here = pose_from_integrator(x);
+    const Posed there = pose_from_integrator(IntegratorStated(p[0], p[1], x[2]));
+    const double truth = std::hypot(there[0] - here[0], there[1] - here[1]);
+    REQUIRE(EscapeLawd::exit_distance(g, x) == Approx(truth).margin(1e-12).epsilon(1e-12));
+  }
+}
+
 TEST_CASE("escape law leaves D eta bar at a bounded radius", "[practical]") {
   // Integrated in x-space (Euler, 1 ms): |eta| falls strictly and crosses eta_bar at
   // r <= |x3(0)| / eta_bar, with |x3| never above its start.

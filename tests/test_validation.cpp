@@ -22,6 +22,7 @@
 #include "unicycle_control/simulation.hpp"
 #include "unicycle_control/sufficient_conditions.hpp"
 #include "unicycle_control/velocity_tracking.hpp"
+#include "unicycle_control/velocity_tracking.hpp"
 
 using namespace unicycle_control;
 
@@ -243,6 +244,37 @@ std::vector<Field<S>> all_fields() {
       {"DynamicRobot::control_period", dynamic_robot([](DR& r, S v) { r.control_period = v; })});
   fields.push_back(
       {"DynamicModelParams::inertia", dynamic_robot([](DR& r, S v) { r.model.inertia = v; })});
+  // The robots' own validate(), alone: tune_practical()'s range check names the same field and
+  // value, so through the tuner a validate() that forgot a field would go unseen.
+  const auto robot_alone = [](auto robot, auto setter) {
+    return [robot, setter](S value) mutable {
+      setter(robot, value);
+      robot.validate();
+    };
+  };
+  fields.push_back({"KinematicRobot::max_speed",
+                    robot_alone(KR{}, [](KR& r, S v) { r.max_speed = v; })});
+  fields.push_back({"KinematicRobot::max_turn_rate",
+                    robot_alone(KR{}, [](KR& r, S v) { r.max_turn_rate = v; })});
+  fields.push_back({"KinematicRobot::control_period",
+                    robot_alone(KR{}, [](KR& r, S v) { r.control_period = v; })});
+  fields.push_back({"DynamicRobot::max_force",
+                    robot_alone(DR{}, [](DR& r, S v) { r.max_force = v; })});
+  fields.push_back({"DynamicRobot::max_torque",
+                    robot_alone(DR{}, [](DR& r, S v) { r.max_torque = v; })});
+  fields.push_back({"DynamicRobot::max_speed",
+                    robot_alone(DR{}, [](DR& r, S v) { r.max_speed = v; })});
+  fields.push_back({"DynamicRobot::max_turn_rate",
+                    robot_alone(DR{}, [](DR& r, S v) { r.max_turn_rate = v; })});
+  fields.push_back({"DynamicRobot::control_period",
+                    robot_alone(DR{}, [](DR& r, S v) { r.control_period = v; })});
+  fields.push_back({"DynamicModelParams::mass",
+                    robot_alone(DR{}, [](DR& r, S v) { r.model.mass = v; })});
+  using VF = VelocityFeedbackGains<S>;
+  fields.push_back({"VelocityFeedbackGains::force_gain",
+                    robot_alone(VF{}, [](VF& g, S v) { g.force_gain = v; })});
+  fields.push_back({"VelocityFeedbackGains::torque_gain",
+                    robot_alone(VF{}, [](VF& g, S v) { g.torque_gain = v; })});
   fields.push_back({"SafetyGuard::max_distance_ratio", loop([](LP& p, VL&, S v) {
                       p.safety = SafetyGuard<S>{};
                       p.safety->max_distance_ratio = v;
@@ -277,6 +309,7 @@ TEMPLATE_TEST_CASE("every parameter rejects non-finite zero and negative values"
                                          "DynamicControllerParams",
                                          "DynamicModelParams",
                                          "VelocityTrackingParams",
+                                         "VelocityFeedbackGains",
                                          "WrenchLimits",
                                          "VelocityLimits",
                                          "DifferentialDriveParams",
