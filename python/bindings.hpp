@@ -97,6 +97,18 @@ std::string expected_type() {
   }
 }
 
+/// @p value as the field @p where takes it, or a TypeError naming the field, the type it takes
+/// (and @p alternative, e.g. " or None") and the type it got.
+template <typename M>
+M field_value(const py::object& value, const std::string& where, const char* alternative) {
+  try {
+    return value.cast<M>();
+  } catch (const py::cast_error&) {
+    throw py::type_error(where + " must be " + expected_type<M>() + alternative + ", got " +
+                         py::str(py::type::of(value).attr("__name__")).cast<std::string>());
+  }
+}
+
 /// Binds T's fields as attributes, a keyword-only constructor whose defaults are T{}'s (the C++
 /// defaults, Table 1's where the paper gives them), a repr that shows every field, equality,
 /// copies and pickling by value, and validate().
@@ -126,13 +138,7 @@ py::class_<T>& def_fields(py::class_<T>& cls, const Field<T, Ms>&... fields) {
               self.*member = std::nullopt;
               return;
             }
-            try {
-              self.*member = value.cast<Value>();
-            } catch (const py::cast_error&) {
-              throw py::type_error(
-                  where + " must be " + expected_type<Value>() + " or None, got " +
-                  py::str(py::type::of(value).attr("__name__")).cast<std::string>());
-            }
+            self.*member = field_value<Value>(value, where, " or None");
           },
           f.doc);
     } else {
@@ -145,13 +151,7 @@ py::class_<T>& def_fields(py::class_<T>& cls, const Field<T, Ms>&... fields) {
           py::cpp_function([member](T& self) -> Member& { return self.*member; },
                            py::return_value_policy::reference_internal),
           [member, where](T& self, const py::object& value) {
-            try {
-              self.*member = value.cast<Member>();
-            } catch (const py::cast_error&) {
-              throw py::type_error(
-                  where + " must be " + expected_type<Member>() + ", got " +
-                  py::str(py::type::of(value).attr("__name__")).cast<std::string>());
-            }
+            self.*member = field_value<Member>(value, where, "");
           },
           f.doc);
     }

@@ -22,7 +22,6 @@
 #include "unicycle_control/simulation.hpp"
 #include "unicycle_control/sufficient_conditions.hpp"
 #include "unicycle_control/velocity_tracking.hpp"
-#include "unicycle_control/velocity_tracking.hpp"
 
 using namespace unicycle_control;
 
@@ -252,24 +251,24 @@ std::vector<Field<S>> all_fields() {
       robot.validate();
     };
   };
-  fields.push_back({"KinematicRobot::max_speed",
-                    robot_alone(KR{}, [](KR& r, S v) { r.max_speed = v; })});
+  fields.push_back(
+      {"KinematicRobot::max_speed", robot_alone(KR{}, [](KR& r, S v) { r.max_speed = v; })});
   fields.push_back({"KinematicRobot::max_turn_rate",
                     robot_alone(KR{}, [](KR& r, S v) { r.max_turn_rate = v; })});
   fields.push_back({"KinematicRobot::control_period",
                     robot_alone(KR{}, [](KR& r, S v) { r.control_period = v; })});
-  fields.push_back({"DynamicRobot::max_force",
-                    robot_alone(DR{}, [](DR& r, S v) { r.max_force = v; })});
-  fields.push_back({"DynamicRobot::max_torque",
-                    robot_alone(DR{}, [](DR& r, S v) { r.max_torque = v; })});
-  fields.push_back({"DynamicRobot::max_speed",
-                    robot_alone(DR{}, [](DR& r, S v) { r.max_speed = v; })});
-  fields.push_back({"DynamicRobot::max_turn_rate",
-                    robot_alone(DR{}, [](DR& r, S v) { r.max_turn_rate = v; })});
+  fields.push_back(
+      {"DynamicRobot::max_force", robot_alone(DR{}, [](DR& r, S v) { r.max_force = v; })});
+  fields.push_back(
+      {"DynamicRobot::max_torque", robot_alone(DR{}, [](DR& r, S v) { r.max_torque = v; })});
+  fields.push_back(
+      {"DynamicRobot::max_speed", robot_alone(DR{}, [](DR& r, S v) { r.max_speed = v; })});
+  fields.push_back(
+      {"DynamicRobot::max_turn_rate", robot_alone(DR{}, [](DR& r, S v) { r.max_turn_rate = v; })});
   fields.push_back({"DynamicRobot::control_period",
                     robot_alone(DR{}, [](DR& r, S v) { r.control_period = v; })});
-  fields.push_back({"DynamicModelParams::mass",
-                    robot_alone(DR{}, [](DR& r, S v) { r.model.mass = v; })});
+  fields.push_back(
+      {"DynamicModelParams::mass", robot_alone(DR{}, [](DR& r, S v) { r.model.mass = v; })});
   using VF = VelocityFeedbackGains<S>;
   fields.push_back({"VelocityFeedbackGains::force_gain",
                     robot_alone(VF{}, [](VF& g, S v) { g.force_gain = v; })});
