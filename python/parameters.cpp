@@ -131,7 +131,16 @@ void bind_parameters(py::module_& m) {
                         "r_f [-], >= 0: the singular term is x3 / (r^2 + r_f^2); 0 is law (6)"),
              field<FIG>("floor_eta", &FIG::floor_eta,
                         "eta_f [-], > 0: inside the floor r is pushed out towards |x3| / eta_f, "
-                        "so the goal is the only rest point"));
+                        "so the goal is the only rest point"),
+             field<FIG>("drive_first", &FIG::drive_first,
+                        "where the rest of the way is mostly driving, x3 decays at "
+                        "k1 (r^2 + r_f^2) / x2^2 instead of k2: the heading is held on the line "
+                        "through the goal; False: k2 everywhere"),
+             field<FIG>("turn_threshold", &FIG::turn_threshold,
+                        "delta [rad], > 0: driving first, a heading more than delta from the "
+                        "nearer line through the goal is turned to it on the spot first"),
+             field<FIG>("line_eta", &FIG::line_eta,
+                        "eta_l [-], > 0: the bound on |eta| at the heading turned to"));
   using EG = EscapeGainsd;
   py::class_<EG> eg(m, "EscapeGains", "Gains of the bounded escape law (the practical mode).");
   def_fields(

@@ -8,7 +8,9 @@ row per cell and controller, with t90 over the rotate-drive-rotate bound.
                   [--out FILE.md] [--csv FILE.csv]
 
 Robots: kinematic |v|,|w| (0.22,2.84) (1,2) (2,4) (1,0.3); dynamic (m 10, I 15, |F|,|N| <= 20)
-and (m 50, I 5, |F| <= 100, |N| <= 10), both keeping to 1 m/s and 2 rad/s.
+and (m 50, I 5, |F| <= 100, |N| <= 10), both keeping to 1 m/s and 2 rad/s. --robots also takes
+any robot by the same spelling: kV,W (kinematic, |v|, |w|) or dM,I,F,N[,V,W] (dynamic: m, I,
+|F|, |N|, and the |v|, |w| it keeps to, default 1,2).
 """
 import argparse
 import csv
@@ -17,14 +19,25 @@ import subprocess
 import sys
 import tempfile
 
-ROBOTS = {
-    "k0.22,2.84": ["--robot", "kinematic", "--limits", "0.22,2.84"],
-    "k1,2": ["--robot", "kinematic", "--limits", "1,2"],
-    "k2,4": ["--robot", "kinematic", "--limits", "2,4"],
-    "k1,0.3": ["--robot", "kinematic", "--limits", "1,0.3"],
-    "d10,15,20,20": ["--robot", "dynamic", "--mass", "10", "--inertia", "15", "--limits", "20,20"],
-    "d50,5,100,10": ["--robot", "dynamic", "--mass", "50", "--inertia", "5", "--limits", "100,10"],
-}
+ROBOTS = ["k0.22,2.84", "k1,2", "k2,4", "k1,0.3", "d10,15,20,20", "d50,5,100,10"]
+
+
+def robot_flags(name):
+    """compare's flags for a robot named kV,W or dM,I,F,N[,V,W]; None if it is neither."""
+    if len(name) < 2:
+        return None
+    try:
+        values = [float(v) for v in name[1:].split(",")]
+    except ValueError:
+        return None
+    text = name[1:].split(",")
+    if name[0] == "k" and len(values) == 2:
+        return ["--robot", "kinematic", "--limits", ",".join(text)]
+    if name[0] == "d" and len(values) in (4, 6):
+        flags = ["--robot", "dynamic", "--mass", text[0], "--inertia", text[1], "--limits",
+                 ",".join(text[2:4])]
+        return flags + (["--speeds", ",".join(text[4:6])] if len(values) == 6 else [])
+    return None
 
 
 def main():
@@ -36,7 +49,8 @@ def main():
     ap.add_argument("--rates", default="20,100")
     ap.add_argument("--families", default="disc,near,lateral,far,away")
     ap.add_argument("--robots", default=";".join(ROBOTS),
-                    help="';'-separated names of " + " ".join(ROBOTS))
+                    help="';'-separated robots, kV,W or dM,I,F,N[,V,W] (default: " +
+                    " ".join(ROBOTS) + ")")
     ap.add_argument("--noise", default="")
     ap.add_argument("--threads", default="")
     ap.add_argument("--out", default="")
@@ -44,14 +58,14 @@ def main():
     a = ap.parse_args()
     robots = a.robots.split(";")
     for r in robots:
-        if r not in ROBOTS:
-            ap.error(f"--robots: unknown robot '{r}'")
+        if robot_flags(r) is None:
+            ap.error(f"--robots: '{r}' is neither kV,W nor dM,I,F,N[,V,W]")
     rows = []
     summary = os.path.join(tempfile.mkdtemp(), "summary.csv")
     for robot in robots:
         for family in a.families.split(","):
             for rate in a.rates.split(","):
-                cmd = [a.compare, *ROBOTS[robot], "--starts", family, "--rate", rate,
+                cmd = [a.compare, *robot_flags(robot), "--starts", family, "--rate", rate,
                        "--samples", a.samples, "--seed", a.seed, "--controllers", a.controllers,
                        "--progress", "off", "--summary", summary]
                 if a.noise:

@@ -281,6 +281,14 @@ if(UNICYCLE_CONTROL_BUILD_EXAMPLES AND Python3_FOUND)
       $<TARGET_FILE:compare> $<TARGET_FILE:sweep> ${CMAKE_CURRENT_BINARY_DIR}/compare)
   set_tests_properties(compare_summary_shards_and_flags PROPERTIES
     PASS_REGULAR_EXPRESSION "all compare checks passed")
+  # The practical mode's targets against graceful, on robots drawn from the tuner's range and
+  # every start family (tests/check_practical_targets.py).
+  add_test(NAME practical_targets_on_robots_from_the_range
+    COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_practical_targets.py
+      ${PROJECT_SOURCE_DIR}/studies/compare_grid.py $<TARGET_FILE:compare> --robots 8
+      --samples 40)
+  set_tests_properties(practical_targets_on_robots_from_the_range PROPERTIES
+    PASS_REGULAR_EXPRESSION "all practical targets met")
 endif()
 
 # Every example has --version, and takes --flag=value as well as --flag value (CLI11).

@@ -103,6 +103,7 @@ TEST_CASE("floored invariant law is law 6 with no floor and its derived loop wit
   FlooredInvariantGainsd g;
   g.k1 = 0.7;
   g.k2 = 2.3;
+  g.drive_first = false;  // k2 everywhere: (6) with the floor (driving first: test_practical_rest)
   for (int i = 0; i < 200; ++i) {
     const auto x = test_support::uniform<IntegratorStated>(gen, -3, 3);
     g.noise_floor = 0;
@@ -251,10 +252,12 @@ TEST_CASE("escape law leaves D eta bar at a bounded radius", "[practical]") {
 TEST_CASE("practical start heading turns the other way round only into the invariant region",
           "[practical]") {
   auto gen = test_support::rng(14);
-  const PracticalKinematicParamsd p;
+  PracticalKinematicParamsd p;
+  p.invariant.drive_first = false;  // driving first turns to the line through the goal instead
   const PracticalKinematicControllerd controller(p);
-  int shifted_up = 0;    // θ < 0 turned to θ + 2π
-  int shifted_down = 0;  // θ > 0 turned to θ − 2π
+  const PracticalKinematicControllerd driving_first;  // the default: the heading as given
+  int shifted_up = 0;                                 // θ < 0 turned to θ + 2π
+  int shifted_down = 0;                               // θ > 0 turned to θ − 2π
   for (int i = 0; i < 2000; ++i) {
     const Posed pose = disc_start(gen);
     const double theta = controller.start_heading(pose);
@@ -268,6 +271,7 @@ TEST_CASE("practical start heading turns the other way round only into the invar
       continue;
     }
     (pose[2] < 0 ? shifted_up : shifted_down) += 1;
+    CHECK(driving_first.start_heading(pose) == pose[2]);
     CHECK(std::abs(theta - pose[2] - (pose[2] < 0 ? 2 * kPi : -2 * kPi)) < 1e-12);
     CHECK(std::abs(theta) <= 1.5 * kPi);
     CHECK(eta0 >= p.eta_bar);
@@ -286,8 +290,10 @@ TEST_CASE("practical start heading turns the other way round only into the invar
   } else {
     WARN("eta at the boundary pose is not exactly 4 with this libm; check skipped");
   }
-  // The paper's controllers take the heading as given.
+  // The paper's controllers take the heading as given; so does the practical mode when it drives
+  // first (the default), even where θ − 2π would start in the invariant region.
   CHECK(KinematicControllerd().start_heading(Posed(1, 2, 3)) == 3);
+  CHECK(PracticalKinematicControllerd().start_heading(Posed(-3, 1, -3.1)) == -3.1);
 }
 
 TEST_CASE("practical kinematic mode reaches every seeded start within the bounds", "[practical]") {
@@ -364,7 +370,7 @@ TEST_CASE("practical tuner output meets the sufficient conditions and the limits
   for (const double period : {0.001, 0.01, 0.05, 0.1}) {
     for (const double turn : {0.5, 2.0, 6.0}) {
       KinematicRobotd robot;
-      robot.max_speed = 0.3 * turn;
+      robot.max_speed = 0.4 * turn;
       robot.max_turn_rate = turn;
       robot.control_period = period;
       const PracticalKinematicParamsd p = tune_practical(robot);
@@ -393,7 +399,7 @@ TEST_CASE("practical tuner output meets the sufficient conditions and the limits
       heavy.model.inertia = 7;
       heavy.max_force = 2.5 * heavy.model.mass;  // F/m = 2.5, N/I = 20/7: within TunerRange
       heavy.max_turn_rate = turn;
-      heavy.max_speed = 0.2 * turn;
+      heavy.max_speed = 0.4 * turn;
       heavy.control_period = period;
       const PracticalDynamicParamsd d = tune_practical(heavy);
       CHECK(d.speed_bandwidth * period <= kDocumentedGainPeriod + 1e-12);
@@ -441,8 +447,8 @@ TEST_CASE("practical tuner output meets the sufficient conditions and the limits
   KinematicRobotd slow;
   slow.max_speed = 0.05;
   CHECK_THROWS_WITH(tune_practical(slow), Catch::Contains("KinematicRobot::max_speed = 0.05") &&
-                                              Catch::Contains("0.1..3 m/s"));
-  slow.max_speed = 0.1;  // the range is inclusive
+                                              Catch::Contains("0.15..3 m/s"));
+  slow.max_speed = 0.15;  // the range is inclusive
   CHECK_NOTHROW(tune_practical(slow));
   slow.max_turn_rate = 6.5;
   CHECK_THROWS_WITH(tune_practical(slow), Catch::Contains("KinematicRobot::max_turn_rate = 6.5"));

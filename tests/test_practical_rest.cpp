@@ -37,6 +37,7 @@ TEST_CASE("floored law closed loop is the derived one with the push inside the f
   g.k2 = 4.1;
   g.noise_floor = 0.07;
   g.floor_eta = 1.7;
+  g.drive_first = false;  // k2 everywhere (driving first: the next test)
   auto gen = test_support::rng(41);
   std::uniform_real_distribution<double> c(-0.5, 0.5);
   for (int i = 0; i < 500; ++i) {
@@ -71,6 +72,93 @@ TEST_CASE("floored law closed loop is the derived one with the push inside the f
   g.noise_floor = 0;
   const IntegratorStated x(0.3, -0.2, 0.05);
   CHECK(FlooredInvariantLawd::evaluate(g, x) == KinematicInvariantLawd::evaluate({g.k1, g.k2}, x));
+}
+
+TEST_CASE("floored law driving first keeps the derived loop and holds the heading on the line",
+          "[practical][rest]") {
+  // Section 10, "Driving first": where k1 (x1² + r_f²) < (k2 − k1) x2², either the robot turns on
+  // the spot to the nearer line through the goal (v = 0, the turned pose has the goal on its
+  // heading line, δ < |Δ| ≤ π/2, |η| < η_l there), or ṙ is as without it and x3 decays at
+  // k1 (r² + r_f²) / x2² ∈ [k1, k2). Rates from u by ṙ = u·x̂, ẋ3 = x1 u2 − x2 u1; lines from the
+  // pose by the library's inverse transform.
+  FlooredInvariantGainsd g;
+  g.k1 = 1.3;
+  g.k2 = 4.1;
+  g.noise_floor = 0.07;
+  g.floor_eta = 1.7;
+  REQUIRE(g.drive_first);  // the default
+  auto gen = test_support::rng(44);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  int turns = 0, held = 0, plain = 0;
+  for (int i = 0; i < 4000; ++i) {
+    const double scale = std::pow(10.0, 2 * unit(gen));  // 0.1 to 100 m
+    const IntegratorStated x(4 * unit(gen), scale * unit(gen), 2 * scale * unit(gen));
+    const IntegratorInputd u = FlooredInvariantLawd::evaluate(g, x);
+    const double r = std::hypot(x[0], x[1]);
+    const double f2 = g.noise_floor * g.noise_floor;
+    const double w = f2 / (r * r + f2);
+    const double z3 = (x[0] * x[1] - x[2]) / 2;
+    const bool first = g.k1 * (x[0] * x[0] + f2) < (g.k2 - g.k1) * x[1] * x[1];
+    const Posed pose = pose_from_integrator(x);
+    const double d = std::hypot(pose[0], pose[1]);
+    // The nearer heading along the line through the goal, and |η| there.
+    double nearer = wrap_angle(std::atan2(-pose[1], -pose[0]) - x[0]);
+    if (std::abs(nearer) > kPi / 2) nearer = wrap_angle(nearer + kPi);
+    const double x1_line = x[0] + nearer;
+    const double eta_line = std::abs(x1_line) * d / std::hypot(x1_line, d);
+    INFO("x " << x.transpose() << " u " << u.transpose());
+    const double v = u[1] + z3 * u[0];
+    if (first && std::abs(nearer) > g.turn_threshold && eta_line < g.line_eta) {
+      ++turns;
+      CHECK(std::abs(v) <= 1e-12 * (1 + std::abs(z3 * u[0])));
+      const double delta = u[0] / g.k2;
+      CHECK(delta == Approx(nearer).epsilon(1e-9));
+      const double th = pose[2] + delta;  // the goal on the turned heading's line: z3 = 0
+      CHECK(std::abs(pose[0] * std::sin(th) - pose[1] * std::cos(th)) <= 1e-9 * (1 + d));
+      continue;
+    }
+    const double r_dot = (x[0] * u[0] + x[1] * u[1]) / r;
+    const double x3_dot = x[0] * u[1] - x[1] * u[0];
+    CHECK(r_dot == Approx(-g.k1 * r + g.k1 * w * std::abs(x[2]) / g.floor_eta)
+                       .margin(1e-12 * (1 + std::abs(x[2]))));
+    const double k2 = first ? g.k1 * (r * r + f2) / (x[1] * x[1]) : g.k2;
+    CHECK(k2 >= g.k1);
+    CHECK(k2 <= g.k2);
+    CHECK(x3_dot == Approx(-k2 * x[2] * (1 - w)).epsilon(1e-9).margin(1e-12));
+    // The floored η² never grows: k2 ≥ k1 is all that needs.
+    const double eta2_dot =
+        (2 * x[2] * x3_dot * (r * r + f2) - x[2] * x[2] * 2 * r * r_dot) / std::pow(r * r + f2, 2);
+    CHECK(eta2_dot <= 1e-12 * (1 + x[2] * x[2]));
+    (first ? held : plain) += 1;
+  }
+  CHECK(turns > 100);
+  CHECK(held > 100);
+  CHECK(plain > 100);
+  // On the line through the goal (x3 = x1 x2: z3 = 0), driving first holds the heading: u1 is
+  // the floor's push alone (k1 w |x3| / η_f along x̂), and 0 with no floor.
+  for (const double floor : {0.07, 0.0}) {
+    g.noise_floor = floor;
+    for (const double x1 : {0.05, -0.4, 1.2, -2.9}) {
+      for (const double x2 : {3.0, -7.5, 40.0}) {
+        const IntegratorStated x(x1, x2, x1 * x2);
+        REQUIRE(g.k1 * (x1 * x1 + floor * floor) < (g.k2 - g.k1) * x2 * x2);
+        const IntegratorInputd u = FlooredInvariantLawd::evaluate(g, x);
+        INFO("floor " << floor << " x " << x.transpose() << " u " << u.transpose());
+        const double r2 = x1 * x1 + x2 * x2;
+        const double push = g.k1 * floor * floor / (r2 + floor * floor) * std::abs(x[2]) /
+                            g.floor_eta * x1 / std::sqrt(r2);
+        CHECK(u[0] == Approx(push).margin(1e-12 * std::abs(u[1])));
+        CHECK(u[1] * x2 < 0);  // and drives towards the goal
+      }
+    }
+  }
+  // drive_first = false and r_f = 0: law (6).
+  g.drive_first = false;
+  g.noise_floor = 0;
+  const IntegratorStated x(0.3, 12, -5);
+  CHECK(FlooredInvariantLawd::evaluate(g, x) == KinematicInvariantLawd::evaluate({g.k1, g.k2}, x));
+  g.drive_first = true;
+  CHECK(FlooredInvariantLawd::evaluate(g, x) != KinematicInvariantLawd::evaluate({g.k1, g.k2}, x));
 }
 
 TEST_CASE("practical controllers command motion at every grid state but the goal",
@@ -359,8 +447,8 @@ TEST_CASE("escape turns on the spot to the line through the goal when that is ch
 
 TEST_CASE("practical mode reaches far starts on seeded robots from the range",
           "[practical][rest]") {
-  // 20-50 m, any heading: reached, within 1 turn of winding and an excursion of at most 1.15
-  // (the comparison's target is 1.10; docs/comparison-grid.md has the measured 1.10-1.11).
+  // 20-50 m, any heading: reached, within 1 turn of winding and an excursion of at most 1.10
+  // (the comparison's target; driving first, the robot does not bend out on the way).
   auto gen = test_support::rng(43);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   for (int i = 0; i < 12; ++i) {
@@ -386,7 +474,7 @@ TEST_CASE("practical mode reaches far starts on seeded robots from the range",
                     });
     CHECK(loop.goal_reached());
     CHECK(std::hypot(end[0], end[1]) <= 0.01);
-    CHECK(excursion <= 1.15);
+    CHECK(excursion <= 1.10);
     CHECK(winding <= 1.0);
   }
 }

@@ -176,6 +176,10 @@ std::vector<Field<S>> all_fields() {
       {"FlooredInvariantGains::k2", practical([](PK& p, S v) { p.invariant.k2 = v; })});
   fields.push_back({"FlooredInvariantGains::floor_eta",
                     practical([](PK& p, S v) { p.invariant.floor_eta = v; })});
+  fields.push_back({"FlooredInvariantGains::turn_threshold",
+                    practical([](PK& p, S v) { p.invariant.turn_threshold = v; })});
+  fields.push_back(
+      {"FlooredInvariantGains::line_eta", practical([](PK& p, S v) { p.invariant.line_eta = v; })});
   fields.push_back({"EscapeGains::rate", practical([](PK& p, S v) { p.singularity.rate = v; })});
   fields.push_back(
       {"EscapeGains::eta_exit", practical([](PK& p, S v) { p.singularity.eta_exit = v; })});

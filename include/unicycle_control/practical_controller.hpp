@@ -68,16 +68,18 @@ UNICYCLE_CONTROL_INLINE Velocity<Scalar> practical_velocity(const PowerForm<Scal
                     max_turn_rate, LimitMode::kPreserveDirection);
 }
 
-// θ itself if it starts in the invariant region (|η| < η̄); else θ ∓ 2π (towards zero) if that
-// starts in it and |θ ∓ 2π| ≤ 3π/2 (at most three quarters of a turn more); θ otherwise. x2 does
-// not depend on the 2π, x1 = θ ∓ 2π and x3 = −2 z3 + x1 x2 do: a robot facing away from the
-// goal's heading often starts inside the invariant region by turning the other way round
-// (section 10).
+// θ itself (wrapped, as the loop passes it) when driving first or if it starts in the invariant
+// region (|η| < η̄); else θ ∓ 2π (towards zero) if that starts in it and |θ ∓ 2π| ≤ 3π/2 (at most
+// three quarters of a turn more); θ otherwise. x2 does not depend on the 2π, x1 = θ ∓ 2π and
+// x3 = −2 z3 + x1 x2 do: a robot facing away from the goal's heading often starts inside the
+// invariant region by turning the other way round. Driving first turns on the spot to the line
+// through the goal instead, and θ ∓ 2π would make the final turn the long way round (section 10).
 template <typename Scalar>
-Scalar practical_start_heading(const Pose<Scalar>& pose, const Scalar& eta_bar) noexcept {
+Scalar practical_start_heading(const Pose<Scalar>& pose, const Scalar& eta_bar,
+                               bool drive_first) noexcept {
   using std::abs;
   const Scalar theta = pose[state_index::kTheta];
-  if (abs(singularity_measure(to_integrator(pose))) < eta_bar) return theta;
+  if (drive_first || abs(singularity_measure(to_integrator(pose))) < eta_bar) return theta;
   const auto turn = Scalar(2 * EIGEN_PI);
   Pose<Scalar> other = pose;
   other[state_index::kTheta] = theta > Scalar(0) ? theta - turn : theta + turn;
@@ -110,7 +112,8 @@ struct PracticalSpecCommon {
   template <typename State, typename Params>
   static Scalar start_heading(const State& state, const Params& params) noexcept {
     return practical_start_heading(Pose<Scalar>(state.template head<3>()),
-                                   Spec::switched(params).eta_bar);
+                                   Spec::switched(params).eta_bar,
+                                   Spec::switched(params).invariant.drive_first);
   }
 };
 

@@ -17,6 +17,40 @@
 
 namespace unicycle_control {
 
+/// @brief The heading change Δ that turns the robot on the spot to a heading along the line
+/// through the goal (facing it or facing away) with |η| < @p eta_limit there, the smaller of the
+/// two; 0 when neither qualifies or the robot is at the goal's position (docs/derivations.md,
+/// section 10, "Turning first").
+/// @param x the state (3), θ = x1 as the law sees it
+/// @param eta_limit the bound on |η| at the new heading: there z3 = 0, x2 = ±d, x3 = x1 x2, so
+/// |η| = |x1| d / √(x1² + d²), d the distance to the goal
+template <typename Scalar>
+UNICYCLE_CONTROL_INLINE Scalar turn_to_goal_line(const IntegratorState<Scalar>& x,
+                                                 const Scalar& eta_limit) noexcept {
+  using std::abs;
+  using std::atan2;
+  using std::cos;
+  using std::hypot;
+  using std::sin;
+  using std::sqrt;
+  // The pose of x: z3 = (x1 x2 − x3) / 2, (x, y) from (z2, z3).
+  const Scalar theta = x[0];
+  const Scalar z3 = (x[0] * x[1] - x[2]) / Scalar(2);
+  const Scalar c = cos(theta), s = sin(theta);
+  const Scalar px = x[1] * c + z3 * s, py = x[1] * s - z3 * c;
+  const Scalar d = sqrt(px * px + py * py);
+  if (!(d > Scalar(0)) || !(d < std::numeric_limits<Scalar>::infinity())) return Scalar(0);
+  const Scalar toward = atan2(-py, -px);
+  Scalar best = Scalar(0);
+  for (const Scalar line : {toward, toward + Scalar(EIGEN_PI)}) {
+    const Scalar delta = wrap_angle(Scalar(line - theta));
+    const Scalar x1 = theta + delta;
+    const Scalar eta = abs(x1) * (d / hypot(x1, d));  // hypot > 0: d > 0, no underflow
+    if (eta < eta_limit && (best == Scalar(0) || abs(delta) < abs(best))) best = delta;
+  }
+  return best;
+}
+
 /// @brief Gains of law (6) with a noise floor.
 template <typename Scalar>
 struct FlooredInvariantGains {
@@ -30,13 +64,27 @@ struct FlooredInvariantGains {
   /// keeps decaying and D∞ is left from every state: the goal is the only rest point
   /// (docs/derivations.md, section 10). No effect where r_f = 0.
   Scalar floor_eta = Scalar(1);
+  /// Drive first: where the rest of the way is mostly driving, k1 (x1² + r_f²) < (k2 − k1) x2²,
+  /// x3 decays at k1 (r² + r_f²) / x2² ∈ [k1, k2) instead of k2. On the line through the goal
+  /// (x3 = x1 x2) that holds the heading, u1 = 0, while the robot drives; off it, it steers
+  /// towards the line, and (6) makes the final turn near the goal. ṙ is (6)'s and |η| still
+  /// never grows (section 10, "Driving first"). false: k2 everywhere.
+  bool drive_first = true;
+  /// δ [rad], > 0: driving first with a heading more than δ from the nearer line through the
+  /// goal, the robot turns on the spot to it first (ω = k2 Δ, v = 0), if |η| < η_l there.
+  Scalar turn_threshold = Scalar(0.25);
+  /// η_l [-], > 0: the bound on |η| at the heading turned to (the tuner: the escape's η_e).
+  Scalar line_eta = Scalar(2);
 
-  /// @throws InvalidParameter if k1, k2 or η_f is non-finite or not positive, or r_f negative.
+  /// @throws InvalidParameter if k1, k2, η_f, δ or η_l is non-finite or not positive, or r_f
+  /// negative.
   void validate() const {
     detail::require_positive("FlooredInvariantGains::k1", k1);
     detail::require_positive("FlooredInvariantGains::k2", k2);
     detail::require_non_negative("FlooredInvariantGains::noise_floor", noise_floor);
     detail::require_positive("FlooredInvariantGains::floor_eta", floor_eta);
+    detail::require_positive("FlooredInvariantGains::turn_threshold", turn_threshold);
+    detail::require_positive("FlooredInvariantGains::line_eta", line_eta);
   }
 };
 
@@ -49,6 +97,9 @@ struct FlooredInvariantGains {
 /// with x3 ≠ 0, ṙ = k1 |x3| / η_f > 0: the origin is the only rest point. Without the push the
 /// floor would leave a rest set, r = 0 with |x3| below η̄ r_f: a robot beside the goal at the
 /// goal's heading would never move. The floored η = |x3| / √(r² + r_f²) never grows (section 10).
+/// Driving first (FlooredInvariantGains::drive_first) lowers k2 where the rest of the way is
+/// mostly driving, and turns on the spot to the line through the goal first where the heading is
+/// far from it; with it off and r_f = 0 this is law (6) exactly.
 template <typename Scalar>
 class FlooredInvariantLaw : public LawBase<FlooredInvariantLaw<Scalar>, IntegratorState<Scalar>,
                                            IntegratorInput<Scalar>, FlooredInvariantGains<Scalar>> {
@@ -65,14 +116,29 @@ class FlooredInvariantLaw : public LawBase<FlooredInvariantLaw<Scalar>, Integrat
     using std::abs;
     using std::sqrt;
     const Scalar floor2 = gains.noise_floor * gains.noise_floor;
+    Scalar k2 = gains.k2;
+    if (gains.drive_first &&
+        gains.k1 * (x[0] * x[0] + floor2) < (gains.k2 - gains.k1) * (x[1] * x[1])) {
+      const Scalar delta = turn_to_goal_line(x, gains.line_eta);
+      if (abs(delta) > gains.turn_threshold && abs(delta) <= Scalar(EIGEN_PI / 2)) {
+        // Only to the nearer line (|Δ| ≤ π/2): the other one is behind a turn through it.
+        // ω = k2 Δ with v = u2 + z3 u1 = 0: u = ω (1, −z3).
+        const Scalar z3 = (x[0] * x[1] - x[2]) / Scalar(2);
+        const Scalar omega = gains.k2 * delta;
+        return Input(omega, -z3 * omega);
+      }
+      // k1 (r² + r_f²) / x2², < k2 by the test; in ratios, so that nothing overflows.
+      const Scalar a = x[0] / x[1], b = gains.noise_floor / x[1];
+      k2 = gains.k1 * (Scalar(1) + a * a + b * b);
+    }
     if (!(floor2 >= std::numeric_limits<Scalar>::min())) {
-      return KinematicInvariantLaw<Scalar>::evaluate({gains.k1, gains.k2}, x);
+      return KinematicInvariantLaw<Scalar>::evaluate({gains.k1, k2}, x);
     }
     const Scalar r2 = x[0] * x[0] + x[1] * x[1];
     const Scalar denominator = r2 + floor2;
     const Scalar t1 = x[2] * (x[0] / denominator);  // |x_i| / (r² + r_f²) ≤ 1 / (2 r_f)
     const Scalar t2 = x[2] * (x[1] / denominator);
-    Input u(-gains.k1 * x[0] + gains.k2 * t2, -gains.k1 * x[1] - gains.k2 * t1);
+    Input u(-gains.k1 * x[0] + k2 * t2, -gains.k1 * x[1] - k2 * t1);
     // The push k1 w |x3| / η_f along x̂; w ≤ 1, so it is at most k1 |x3| / η_f.
     const Scalar push = gains.k1 * (floor2 / denominator) * (abs(x[2]) / gains.floor_eta);
     if (r2 >= std::numeric_limits<Scalar>::min()) {
@@ -170,32 +236,9 @@ class EscapeLaw : public LawBase<EscapeLaw<Scalar>, IntegratorState<Scalar>,
     return {sigma * a, sigma * p2};
   }
 
-  /// @brief The heading change Δ that turns the robot on the spot to a heading along the line
-  /// through the goal with |η| < η_e there, the smaller of the two (facing the goal or facing
-  /// away); 0 when neither qualifies or the robot is at the goal's position.
+  /// @brief turn_to_goal_line() with η_e: the turn on the spot to the line through the goal.
   UNICYCLE_CONTROL_INLINE static Scalar turn_to_line(const Gains& gains, const State& x) noexcept {
-    using std::abs;
-    using std::atan2;
-    using std::cos;
-    using std::hypot;
-    using std::sin;
-    using std::sqrt;
-    // The pose of x (θ as the law sees it): z3 = (x1 x2 − x3) / 2, (x, y) from (z2, z3).
-    const Scalar theta = x[0];
-    const Scalar z3 = (x[0] * x[1] - x[2]) / Scalar(2);
-    const Scalar c = cos(theta), s = sin(theta);
-    const Scalar px = x[1] * c + z3 * s, py = x[1] * s - z3 * c;
-    const Scalar d = sqrt(px * px + py * py);
-    if (!(d > Scalar(0)) || !(d < std::numeric_limits<Scalar>::infinity())) return Scalar(0);
-    const Scalar toward = atan2(-py, -px);
-    Scalar best = Scalar(0);
-    for (const Scalar line : {toward, toward + Scalar(EIGEN_PI)}) {
-      const Scalar delta = wrap_angle(Scalar(line - theta));
-      const Scalar x1 = theta + delta;  // there z3 = 0, x2 = ±d, x3 = x1 x2: |η| = |x1| d / r
-      const Scalar eta = abs(x1) * (d / hypot(x1, d));  // hypot > 0: d > 0, no underflow
-      if (eta < gains.eta_exit && (best == Scalar(0) || abs(delta) < abs(best))) best = delta;
-    }
-    return best;
+    return turn_to_goal_line(x, gains.eta_exit);
   }
 
   /// @brief How far the robot's position is from the exit point's pose (θ = p1, x2 = p2, x3 as

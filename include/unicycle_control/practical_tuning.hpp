@@ -59,11 +59,11 @@ struct DynamicRobot {
 };
 
 /// @brief The range of robots tune_practical() supports, where the practical mode's targets were
-/// measured (docs/comparison-grid.md): |v| 0.1–3 m/s, |ω| 0.3–6 rad/s, F/m and N/I 0.2–10 (m/s²,
+/// measured (docs/comparison-grid.md): |v| 0.15–3 m/s, |ω| 0.3–6 rad/s, F/m and N/I 0.2–10 (m/s²,
 /// rad/s²), control periods 1–100 ms, position noise σ up to 5 cm. Outside it the tuner throws
 /// InvalidParameter.
 struct TunerRange {
-  static constexpr double kMinSpeed = 0.1;           ///< smallest |v| bound [m/s]
+  static constexpr double kMinSpeed = 0.15;          ///< smallest |v| bound [m/s]
   static constexpr double kMaxSpeed = 3;             ///< largest |v| bound [m/s]
   static constexpr double kMinTurnRate = 0.3;        ///< smallest |ω| bound [rad/s]
   static constexpr double kMaxTurnRate = 6;          ///< largest |ω| bound [rad/s]
@@ -80,7 +80,7 @@ template <typename Scalar>
 void require_tunable_speeds(const char* speed_field, const Scalar& speed, const char* turn_field,
                             const Scalar& turn, const char* period_field, const Scalar& period) {
   require_within(speed_field, speed, Scalar(TunerRange::kMinSpeed), Scalar(TunerRange::kMaxSpeed),
-                 "is outside the tuner's range 0.1..3 m/s");
+                 "is outside the tuner's range 0.15..3 m/s");
   require_within(turn_field, turn, Scalar(TunerRange::kMinTurnRate),
                  Scalar(TunerRange::kMaxTurnRate), "is outside the tuner's range 0.3..6 rad/s");
   require_within(period_field, period, Scalar(TunerRange::kMinPeriod),
@@ -122,7 +122,8 @@ Scalar noise_floor_for(const FlooredInvariantGains<Scalar>& gains, const Scalar&
 /// escape's detour against the time law (6) needs to bring |η| down; section 10, "Tuning"); noise
 /// floor r_f = max(0.1, √(2 k2 σ3 √(T / (2 k1)))) with σ3 = 2 σ the noise in x3 (section 10,
 /// "Noise and the period": the loop about the goal is then mean-square stable with margin),
-/// floor push η_f = 1; turning first with L = v_max / ω_max; the bounds are the robot's.
+/// floor push η_f = 1; turning first with L = v_max / ω_max; driving first with δ = 0.25 rad and
+/// η_l = η_e (section 10, "Driving first"); the bounds are the robot's.
 /// @throws InvalidParameter naming the first invalid field of @p robot, or the first outside
 /// TunerRange.
 template <typename Scalar>
@@ -145,6 +146,7 @@ PracticalKinematicParams<Scalar> tune_practical(const KinematicRobot<Scalar>& ro
       max(p.invariant.noise_floor,
           noise_floor_for(p.invariant, robot.position_noise, robot.control_period));
   p.singularity.rate = Scalar(3) * k1;
+  p.invariant.line_eta = p.singularity.eta_exit;  // drive first: turn to where the escape ends
   p.singularity.turn_length = robot.max_speed / robot.max_turn_rate;
   p.max_speed = robot.max_speed;
   p.max_turn_rate = robot.max_turn_rate;
