@@ -63,6 +63,14 @@ void bind_controller(py::module_& m, const char* name, const char* doc) {
           },
           py::arg("state"), "The heading a ControlLoop starts from (theta, or theta -+ 2 pi).")
       .def(
+          "stopping_state",
+          [](const Controller& c, const py::object& state) {
+            return to_array(c.stopping_state(state_arg<Controller>(state, "state")));
+          },
+          py::arg("state"),
+          "Where stop() brings the robot to rest (the state itself, or with the braking distance "
+          "and turn added for the practical dynamic one); the goal latch judges this.")
+      .def(
           "__call__",
           [](const Controller& c, const py::object& state) {
             return to_array(c(state_arg<Controller>(state, "state")));

@@ -411,8 +411,15 @@ TEST_CASE("practical tuner output meets the sufficient conditions and the limits
       CHECK(d.max_force == heavy.max_force);
       CHECK(d.kinematic.max_turn_rate == turn);
       CHECK(d.kinematic.max_speed == heavy.max_speed);
+      // The reference's gains are for the speeds a turn of π rad and a run of π m reach at the
+      // robot's accelerations, where those are lower (here √(π 20/7) = 3.0 rad/s < 6).
+      const double reachable_turn = std::min(turn, std::sqrt(kPi * 20.0 / 7));
+      const double reachable_speed = std::min(heavy.max_speed, std::sqrt(kPi * 2.5));
       CHECK(d.kinematic.invariant.k1 ==
-            tune_practical(KinematicRobotd{heavy.max_speed, turn, period}).invariant.k1);
+            tune_practical(KinematicRobotd{reachable_speed, reachable_turn, period}).invariant.k1);
+      if (turn == 6.0 && period == 0.01) {
+        CHECK(d.kinematic.invariant.k1 == Approx(std::sqrt(kPi * 20.0 / 7)).epsilon(1e-12));
+      }
     }
   }
   // The default robots are the documented ones: 100 Hz, |v| ≤ 1 m/s, |ω| ≤ 2 rad/s, Table 1's

@@ -9,11 +9,13 @@
 
 #include "test_support.hpp"
 #include "unicycle_control/control_loop.hpp"
+#include "unicycle_control/dynamic_controller.hpp"
 #include "unicycle_control/dynamic_model.hpp"
 #include "unicycle_control/kinematic_model.hpp"
 #include "unicycle_control/practical_controller.hpp"
 #include "unicycle_control/practical_laws.hpp"
 #include "unicycle_control/practical_tuning.hpp"
+#include "unicycle_control/rk4.hpp"
 #include "unicycle_control/sampled_simulation.hpp"
 
 using namespace unicycle_control;
@@ -246,6 +248,67 @@ TEST_CASE("practical mode reaches lateral offsets from 1 mm to 1 m on robots fro
       CHECK(std::hypot(end_d[0], end_d[1]) <= 0.01);
       CHECK(std::abs(wrap_angle(end_d[2])) <= kPi / 180);
     }
+  }
+}
+
+TEST_CASE("practical dynamic stopping state is where braking brings the robot to rest",
+          "[practical][rest]") {
+  // A robot at the edge of the tuner's range (N/I = 0.23 rad/s², F/m = 2.1 m/s²): stop() run
+  // on the model at the control period, RK4 at 1 ms, until at rest; the predicted rest pose
+  // against where it stopped, from the speeds the goal latch accepts (|v|, |ω| ≤ 0.03) and from
+  // full speed or turn rate alone (the prediction is along the heading: the turn while braking
+  // is what it leaves out). Kinematic and paper controllers: the state itself.
+  DynamicRobotd robot;
+  robot.model.mass = 10.2;
+  robot.model.inertia = 1.23;
+  robot.max_force = 21.3;
+  robot.max_torque = 0.279;
+  robot.max_speed = 0.682;
+  robot.max_turn_rate = 5.97;
+  const PracticalDynamicParamsd p = tune_practical(robot);
+  const PracticalDynamicControllerd c(p);
+  const DynamicModeld model(p.model);
+  for (const auto& [v, w] : std::vector<std::pair<double, double>>{
+           {0.03, 0.03}, {-0.02, 0.01}, {0.03, -0.03}, {0.5, 0}, {-0.682, 0}, {0, 5.97}, {0, 0}}) {
+    DynamicStated s;
+    s << 0.1, -0.2, 0.3, v, w;
+    const DynamicStated predicted = c.stopping_state(s);
+    INFO("v " << v << " w " << w << " predicted " << predicted.transpose());
+    CHECK(predicted.tail<2>() == s.tail<2>());
+    for (int k = 0; k < 200 * 100; ++k) {  // 200 s at 100 Hz
+      const Wrenchd f = c.stop(s);
+      for (int i = 0; i < 10; ++i) {
+        s = rk4_step([&](double, const DynamicStated& x) { return model.derivative(x, f); }, 0.0, s,
+                     1e-3);
+      }
+    }
+    CHECK(std::abs(s[3]) <= 1e-9);
+    CHECK(std::abs(s[4]) <= 1e-9);
+    // The sampled brake lags the continuous one it is predicted by by at most a period's
+    // worth: |v| T and |ω| T.
+    CHECK(std::hypot(s[0] - predicted[0], s[1] - predicted[1]) <= std::abs(v) * 0.01 + 1e-9);
+    CHECK(std::abs(s[2] - predicted[2]) <= std::abs(w) * 0.01 + 1e-9);
+  }
+  const Posed pose(0.1, -0.2, 0.3);
+  CHECK(PracticalKinematicControllerd().stopping_state(pose) == pose);
+  DynamicStated moving;
+  moving << 0.1, -0.2, 0.3, 0.5, 0.2;
+  CHECK(DynamicControllerd().stopping_state(moving) == moving);
+  // In the loop: lateral offsets on this robot end within the tolerance after the stop. The
+  // first four are the starts of `compare --starts lateral --seed 3 --samples 40` (this robot,
+  // 100 Hz) that ended 0.1-0.7 mm outside it when the latch judged the measured state.
+  for (const double y : {-0.0213724321, 0.267658752, -0.313521499, -0.0183206425, 0.5, -0.9}) {
+    ControlLoop<PracticalDynamicControllerd> loop(p, practical_loop_params<double>());
+    SampledSimulationOptionsd options;
+    options.duration = 80;
+    DynamicStated start = DynamicStated::Zero();
+    start[1] = y;
+    const DynamicStated end = run_sampled(model, loop, start, options, detail::PerfectMeasurement{},
+                                          detail::IdealActuator{}, [](const auto&) {});
+    INFO("y " << y << " end " << end.transpose());
+    CHECK(loop.goal_reached());
+    CHECK(std::hypot(end[0], end[1]) <= 0.01);
+    CHECK(std::abs(wrap_angle(end[2])) <= kPi / 180);
   }
 }
 

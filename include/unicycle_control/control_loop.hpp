@@ -39,7 +39,9 @@ struct ControlLoopParams {
   /// (the model has no friction).
   bool stop_at_goal = false;
   /// The goal counts as reached at the first update where the latest measurement and the mean of
-  /// the last settle_updates ones are within tolerance (GoalLatch), 1..kMaxSettleUpdates. 1
+  /// the last settle_updates ones are within tolerance (GoalLatch), 1..kMaxSettleUpdates, each
+  /// taken where the controller's stop() would bring the robot to rest (stopping_state(): the
+  /// measurement itself but for the practical dynamic controller, which brakes). 1
   /// (default): the latest alone. More keeps measurement noise from latching stop_at_goal while
   /// the true pose is still outside the tolerance (noise σ is σ / √N in the mean).
   int settle_updates = 1;
@@ -144,7 +146,9 @@ class ControlLoop {
       command_ = brake_.apply(relative, controller_.stop(relative));
       return finish(LoopStatus::kSafetyStop);
     }
-    if (latch_.update(relative) && params_.stop_at_goal) {
+    // Judged where stop() would leave the robot: a braking robot latched at the edge of the
+    // tolerance would otherwise come to rest outside it.
+    if (latch_.update(controller_.stopping_state(relative)) && params_.stop_at_goal) {
       command_ = controller_.stop(relative);
       return finish(LoopStatus::kGoalReached);
     }

@@ -152,6 +152,9 @@ struct PracticalKinematicControllerSpec
   static Input stop(const State& /*pose*/, const Params& /*params*/) noexcept {
     return Input::Zero();
   }
+
+  /// @brief The pose itself: a kinematic robot stops where it is.
+  static State stopping_state(const State& pose, const Params& /*params*/) noexcept { return pose; }
 };
 
 /// @brief Practical kinematic controller: bounded manoeuvres within |v|, |ω| bounds.
@@ -268,7 +271,41 @@ struct PracticalDynamicControllerSpec
     return track(state, Velocity<Scalar>::Zero(), params);
   }
 
+  /// @brief Where stop() brings the robot to rest, by the controller's model: the braking
+  /// distance along the heading and the braking turn added to the pose, (v, ω) kept (straight
+  /// braking: the path's bend while it turns is left out, small at the goal latch's speeds,
+  /// |Δθ| ≤ 0.002 rad there even at N/I = 0.2 rad/s²). Braking is
+  /// a = min(b |v|, |F|/m) (clamped, then exponential): |v| / b if b |v| ≤ |F|/m, else
+  /// (v² − (A/b)²) / (2A) + A / b² with A = |F|/m; the same in ω with b_ω and |N|/I.
+  static State stopping_state(const State& state, const Params& params) noexcept {
+    using std::cos;
+    using std::sin;
+    const Scalar s = braking_distance(state[state_index::kV], params.speed_bandwidth,
+                                      params.max_force / params.model.mass);
+    const Scalar turn = braking_distance(state[state_index::kOmega], params.turn_bandwidth,
+                                         params.max_torque / params.model.inertia);
+    State rest = state;
+    const Scalar theta = state[state_index::kTheta];
+    rest[state_index::kX] += s * cos(theta);
+    rest[state_index::kY] += s * sin(theta);
+    rest[state_index::kTheta] += turn;
+    return rest;
+  }
+
  private:
+  // The signed distance a speed @p speed covers while tracked to 0 at bandwidth @p b with the
+  // deceleration clamped at @p a_max.
+  static Scalar braking_distance(const Scalar& speed, const Scalar& b,
+                                 const Scalar& a_max) noexcept {
+    using std::abs;
+    const Scalar magnitude = abs(speed), knee = a_max / b;  // below knee: exponential decay
+    const Scalar distance =
+        magnitude <= knee
+            ? magnitude / b
+            : (magnitude - knee) * (magnitude + knee) / (Scalar(2) * a_max) + knee / b;
+    return speed < Scalar(0) ? -distance : distance;
+  }
+
   UNICYCLE_CONTROL_INLINE static Input track(const State& state, const Velocity<Scalar>& reference,
                                              const Params& params) noexcept {
     VelocityFeedbackGains<Scalar> gains;  // F = m b_v (v_ref − v), N = I b_ω (ω_ref − ω)

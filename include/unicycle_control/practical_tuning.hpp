@@ -156,7 +156,9 @@ PracticalKinematicParams<Scalar> tune_practical(const KinematicRobot<Scalar>& ro
 
 /// @brief The practical dynamic controller's parameters for @p robot.
 ///
-/// The reference is tune_practical() of the kinematic robot with the same speeds and period;
+/// The reference is tune_practical() of the kinematic robot with the same period and the speeds
+/// min(ω_max, √(π N_max/I)) and min(v_max, √(π F_max/m)) (what a rest-to-rest turn of π rad and a
+/// run of π m reach), its bounds the robot's speeds;
 /// the tracking bandwidths are b = min(5 k1, kMaxGainPeriod / T), five times the reference's
 /// slowest rate; braking at half of |F|/m and |N|/I; the model and bounds are the robot's.
 /// @throws InvalidParameter naming the first invalid field of @p robot, or the first outside
@@ -164,6 +166,7 @@ PracticalKinematicParams<Scalar> tune_practical(const KinematicRobot<Scalar>& ro
 template <typename Scalar>
 PracticalDynamicParams<Scalar> tune_practical(const DynamicRobot<Scalar>& robot) {
   using std::min;
+  using std::sqrt;
   robot.validate();
   detail::require_tunable_speeds("DynamicRobot::max_speed", robot.max_speed,
                                  "DynamicRobot::max_turn_rate", robot.max_turn_rate,
@@ -187,7 +190,18 @@ PracticalDynamicParams<Scalar> tune_practical(const DynamicRobot<Scalar>& robot)
   reference.max_turn_rate = robot.max_turn_rate;
   reference.control_period = robot.control_period;
   reference.position_noise = robot.position_noise;
-  p.kinematic = tune_practical(reference);
+  // The reference's gains for the speeds the robot reaches at its accelerations in a
+  // rest-to-rest turn of π rad and run of π m, √(π N/I) and √(π F/m), where those are below the
+  // speeds it keeps to: a reference tuned to a turn rate the torque cannot reach in a manoeuvre
+  // is tracked with a lag that oscillates about the goal (section 10, "Tuning").
+  KinematicRobot<Scalar> reachable = reference;
+  reachable.max_turn_rate =
+      min(robot.max_turn_rate, sqrt(Scalar(EIGEN_PI) * robot.max_torque / robot.model.inertia));
+  reachable.max_speed =
+      min(robot.max_speed, sqrt(Scalar(EIGEN_PI) * robot.max_force / robot.model.mass));
+  p.kinematic = tune_practical(reachable);
+  p.kinematic.max_speed = robot.max_speed;  // the bounds stay the robot's
+  p.kinematic.max_turn_rate = robot.max_turn_rate;
   p.model = robot.model;
   const Scalar bandwidth =
       min(Scalar(5) * p.kinematic.invariant.k1, Scalar(kMaxGainPeriod) / robot.control_period);

@@ -49,6 +49,10 @@ struct PaperSpecDefaults {
   static Scalar start_heading(const State& state, const Params& /*params*/) noexcept {
     return state[state_index::kTheta];
   }
+  /// @brief The state itself: a zero command does not bring a moving robot to rest anywhere.
+  static State stopping_state(const State& state, const Params& /*params*/) noexcept {
+    return state;
+  }
 };
 
 /// @brief A switched controller of the paper's construction, for the robot described by @p Spec.
@@ -62,8 +66,9 @@ struct PaperSpecDefaults {
 /// - `static Law select_law(const Coordinates&, const Scalar& threshold, const Params&)`: the
 ///   switch; `static Input stop(const State&, const Params&)`: the command that holds the robot
 ///   where it is (ControlLoop's stop_at_goal and safety stop); `static Scalar start_heading(const
-///   State&, const Params&)`: the representation of θ a run starts from. PaperSpecDefaults has the
-///   paper's.
+///   State&, const Params&)`: the representation of θ a run starts from; `static State
+///   stopping_state(const State&, const Params&)`: where stop() brings the robot to rest (the
+///   state ControlLoop's goal latch judges). PaperSpecDefaults has the paper's.
 /// Params are validated once, in the constructor, and stored once.
 template <typename ControllerSpec>
 class SwitchedController {
@@ -140,6 +145,13 @@ class SwitchedController {
   /// @brief The command that holds the robot where it is: zero, or braking where the spec
   /// tracks velocities.
   Input stop(const State& state) const noexcept { return Spec::stop(state, params_); }
+
+  /// @brief Where stop() brings the robot to rest from @p state: @p state itself for a
+  /// kinematic robot or a zero command; the braking distance and turn added along the motion
+  /// where stop() brakes. ControlLoop latches the goal on it, so a stop ends within tolerance.
+  State stopping_state(const State& state) const noexcept {
+    return Spec::stopping_state(state, params_);
+  }
 
   /// @brief The heading θ + 2πk (k ∈ {−1, 0, 1}) a run from @p state should start from:
   /// θ itself for the paper's controllers; the one with the smallest |η| in the practical mode

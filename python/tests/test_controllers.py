@@ -133,3 +133,20 @@ def test_safety_guard_stops_a_run_gone_wrong():
     np.testing.assert_array_equal(out.command, [0.0, 0.0])
     loop.reset()
     assert not loop.safety_stopped
+
+
+def test_stopping_state_is_the_state_but_where_the_controller_brakes():
+    moving = np.array([0.1, -0.2, 0.3, 0.02, -0.01])
+    for cls, params in DYNAMIC[:2]:
+        assert np.array_equal(cls(params()).stopping_state(moving), moving)
+    pose = moving[:3]
+    for cls, params in KINEMATIC:
+        assert np.array_equal(cls(params()).stopping_state(pose), pose)
+    # Practical dynamic: straight braking, b = speed_bandwidth, unclamped at these speeds.
+    p = uc.PracticalDynamicParams()
+    rest = uc.PracticalDynamicController(p).stopping_state(moving)
+    s = 0.02 / p.speed_bandwidth
+    assert rest[0] == pytest.approx(0.1 + s * math.cos(0.3), abs=1e-12)
+    assert rest[1] == pytest.approx(-0.2 + s * math.sin(0.3), abs=1e-12)
+    assert rest[2] == pytest.approx(0.3 - 0.01 / p.turn_bandwidth, abs=1e-12)
+    assert np.array_equal(rest[3:], moving[3:])
