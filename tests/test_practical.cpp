@@ -376,11 +376,15 @@ TEST_CASE("practical tuner output meets the sufficient conditions and the limits
       const PracticalKinematicParamsd p = tune_practical(robot);
       CHECK_NOTHROW(p.validate());
       CHECK(p.invariant.k2 > 2 * p.invariant.k1);  // bounded turning; Prop. 3.2's k2 > k1
-      // One of the bounds binds: the turn rate (k1 = ω_max, here above v_max / 1 m) or the
-      // sampling (the fastest rate uses the whole k T = 0.5).
-      CHECK(p.invariant.k1 <= turn);
-      CHECK((p.invariant.k1 == turn ||
+      // One of the bounds binds: the turn rate (k1 = ω_max, here above v_max / 1 m), the
+      // slowest rate kMinRate = 1 /s, or the sampling (the fastest rate uses the whole
+      // k T = 0.5).
+      const double wanted = std::max(turn, 1.0);
+      CHECK(kMinRate == 1.0);
+      CHECK(p.invariant.k1 <= wanted);
+      CHECK((p.invariant.k1 == wanted ||
              std::abs(p.invariant.k2 * period - kDocumentedGainPeriod) < 1e-12));
+      if (turn == 0.5 && period <= 0.05) CHECK(p.invariant.k1 == 1.0);
       // A robot faster than it turns (v_max / 1 m > ω_max): k1 = v_max unless sampling binds.
       KinematicRobotd fast;
       fast.max_speed = 2.5;
@@ -420,6 +424,15 @@ TEST_CASE("practical tuner output meets the sufficient conditions and the limits
       if (turn == 6.0 && period == 0.01) {
         CHECK(d.kinematic.invariant.k1 == Approx(std::sqrt(kPi * 20.0 / 7)).epsilon(1e-12));
       }
+      // A robot whose force reaches less than the speed it keeps to (√(π 0.2) = 0.79 < 3 m/s):
+      // gains for 0.79, bounds the robot's.
+      DynamicRobotd weak = heavy;
+      weak.max_force = 0.2 * weak.model.mass;
+      weak.max_speed = 3;
+      const PracticalDynamicParamsd w = tune_practical(weak);
+      CHECK(w.kinematic.max_speed == 3);
+      CHECK(w.kinematic.singularity.turn_length ==
+            Approx(std::sqrt(kPi * 0.2) / reachable_turn).epsilon(1e-12));
     }
   }
   // The default robots are the documented ones: 100 Hz, |v| ≤ 1 m/s, |ω| ≤ 2 rad/s, Table 1's

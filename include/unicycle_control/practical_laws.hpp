@@ -73,7 +73,7 @@ struct FlooredInvariantGains {
   /// δ [rad], > 0: driving first with a heading more than δ from the nearer line through the
   /// goal, the robot turns on the spot to it first (ω = k2 Δ, v = 0), if |η| < η_l there.
   Scalar turn_threshold = Scalar(0.25);
-  /// η_l [-], > 0: the bound on |η| at the heading turned to (the tuner: the escape's η_e).
+  /// η_l [-], > 0: the bound on |η| at the heading turned to (the default: the escape's η_e).
   Scalar line_eta = Scalar(2);
 
   /// @throws InvalidParameter if k1, k2, η_f, δ or η_l is non-finite or not positive, or r_f

@@ -100,6 +100,9 @@ void require_tunable_noise(const char* field, const Scalar& noise) {
 /// by at most half its error, with a one-period delay as well.
 inline constexpr double kMaxGainPeriod = 0.5;
 
+/// @brief The practical mode's slowest rate k1 [1/s] is at least this (section 10, "Tuning").
+inline constexpr double kMinRate = 1;
+
 /// @brief The smallest noise floor r_f with which law (6)'s floored term keeps the sampled loop
 /// mean-square stable about the goal, with margin, under position noise @p sigma [m] at period
 /// @p period [s]: √(2 k2 σ3 √(T / (2 k1))), σ3 = 2 σ (section 10, "Noise and the period").
@@ -116,14 +119,14 @@ Scalar noise_floor_for(const FlooredInvariantGains<Scalar>& gains, const Scalar&
 
 /// @brief The practical kinematic controller's parameters for @p robot.
 ///
-/// k1 = min(max(ω_max, v_max / 1 m), kMaxGainPeriod / (3 T)): a heading error of 1 rad asks for
-/// the full turn rate and a position error of 1 m for the full speed; k2 = 3 k1 (> 2 k1: bounded
-/// turning, > k1: Prop. 3.2's invariance); escape rate k2; η̄ = 4, η_e = 2, h = 2 (η̄ trades the
-/// escape's detour against the time law (6) needs to bring |η| down; section 10, "Tuning"); noise
-/// floor r_f = max(0.1, √(2 k2 σ3 √(T / (2 k1)))) with σ3 = 2 σ the noise in x3 (section 10,
+/// k1 = min(max(ω_max, v_max / 1 m, kMinRate), kMaxGainPeriod / (3 T)): a heading error of 1 rad
+/// asks for the full turn rate and a position error of 1 m for the full speed; k2 = 3 k1 (> 2 k1:
+/// bounded turning, > k1: Prop. 3.2's invariance); escape rate k2; η̄ = 4, η_e = 2, h = 2 (η̄ trades
+/// the escape's detour against the time law (6) needs to bring |η| down; section 10, "Tuning");
+/// noise floor r_f = max(0.1, √(2 k2 σ3 √(T / (2 k1)))) with σ3 = 2 σ the noise in x3 (section 10,
 /// "Noise and the period": the loop about the goal is then mean-square stable with margin),
 /// floor push η_f = 1; turning first with L = v_max / ω_max; driving first with δ = 0.25 rad and
-/// η_l = η_e (section 10, "Driving first"); the bounds are the robot's.
+/// η_l = η_e = 2 (section 10, "Driving first"); the bounds are the robot's.
 /// @throws InvalidParameter naming the first invalid field of @p robot, or the first outside
 /// TunerRange.
 template <typename Scalar>
@@ -137,16 +140,18 @@ PracticalKinematicParams<Scalar> tune_practical(const KinematicRobot<Scalar>& ro
   detail::require_tunable_noise("KinematicRobot::position_noise", robot.position_noise);
   PracticalKinematicParams<Scalar> p;  // η̄, η_e, h, a_max and r_f: the defaults
   // A heading error of 1 rad asks for at least the full turn rate and a position error of 1 m
-  // for at least the full speed (x1 is in rad, x2 in m): neither bound is left idle.
-  const Scalar k1 = min(max(robot.max_turn_rate, robot.max_speed / Scalar(1)),
-                        Scalar(kMaxGainPeriod) / (Scalar(3) * robot.control_period));
+  // for at least the full speed (x1 is in rad, x2 in m): neither bound is left idle. At least
+  // kMinRate: below it the unsaturated tail to the goal (ln(100) / k1 from 1 m to 1 cm) is what
+  // a slow robot's time is made of.
+  const Scalar k1 =
+      min(max(max(robot.max_turn_rate, robot.max_speed / Scalar(1)), Scalar(kMinRate)),
+          Scalar(kMaxGainPeriod) / (Scalar(3) * robot.control_period));
   p.invariant.k1 = k1;
   p.invariant.k2 = Scalar(3) * k1;
   p.invariant.noise_floor =
       max(p.invariant.noise_floor,
           noise_floor_for(p.invariant, robot.position_noise, robot.control_period));
   p.singularity.rate = Scalar(3) * k1;
-  p.invariant.line_eta = p.singularity.eta_exit;  // drive first: turn to where the escape ends
   p.singularity.turn_length = robot.max_speed / robot.max_turn_rate;
   p.max_speed = robot.max_speed;
   p.max_turn_rate = robot.max_turn_rate;

@@ -140,8 +140,7 @@ def test_practical_loop_params_stop_on_the_window_mean():
 def test_driving_first_is_the_default_and_its_fields_are_validated():
     g = uc.FlooredInvariantGains()
     assert g.drive_first is True
-    assert uc.tune_practical(uc.KinematicRobot()).invariant.line_eta == \
-        uc.tune_practical(uc.KinematicRobot()).singularity.eta_exit
+    assert uc.FlooredInvariantGains().line_eta == uc.EscapeGains().eta_exit
     for name in ("turn_threshold", "line_eta"):
         with pytest.raises(uc.InvalidParameter, match=f"FlooredInvariantGains::{name}"):
             uc.PracticalKinematicParams(invariant=uc.FlooredInvariantGains(**{name: 0.0})).validate()
