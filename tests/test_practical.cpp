@@ -759,3 +759,46 @@ TEST_CASE("practical laws called as objects use the gains they were made with", 
     CHECK(escape_law(x) != EscapeLawd::evaluate(EscapeGainsd{}, x));
   }
 }
+
+TEST_CASE("practical loop parameters are the documented ones", "[practical]") {
+  // practical_tuning.hpp and docs/derivations.md section 11: stop at the goal once the latest
+  // measurement and the mean of the last 3 are within 1 cm and 1°; |v|, |ω| ≤ 0.03.
+  const ControlLoopParamsd p = practical_loop_params<double>();
+  CHECK(p.stop_at_goal);
+  CHECK(p.settle_updates == 3);
+  CHECK(p.tolerance.position == 0.01);
+  CHECK(p.tolerance.heading == Approx(kPi / 180).epsilon(1e-15));
+  CHECK(p.tolerance.speed == 0.03);
+  CHECK(p.tolerance.turn_rate == 0.03);
+  CHECK_FALSE(p.safety.has_value());
+}
+
+TEST_CASE("practical dynamic robot keeps to the speeds it is given", "[practical]") {
+  // The reference is bounded by max_speed and max_turn_rate (and the braking bounds), and the
+  // sampled tracking moves v and ω towards it by at most half the error a period (b T ≤ 0.5):
+  // the robot never exceeds them. The two bounds differ so that one taken for the other shows.
+  DynamicRobotd robot;  // m 10, I 15, |F|, |N| ≤ 20
+  robot.max_speed = 0.6;
+  robot.max_turn_rate = 1.7;
+  const PracticalDynamicParamsd params = tune_practical(robot);
+  double max_v = 0, max_w = 0;
+  for (const Posed& start : {Posed(8, -3, 0.4), Posed(-6, 5, 2.8), Posed(0, 0.5, 0),
+                             Posed(12, 0, 0), Posed(-2, -7, -2.0)}) {
+    ControlLoop<PracticalDynamicControllerd> loop(params, practical_loop_params<double>());
+    SampledSimulationOptionsd options;
+    options.duration = 60;
+    DynamicStated s = DynamicStated::Zero();
+    s.head<3>() = start;
+    run_sampled(DynamicModeld{}, loop, s, options, detail::PerfectMeasurement{},
+                detail::IdealActuator{}, [&](const auto& r) {
+                  max_v = std::max(max_v, std::abs(r.state[3]));
+                  max_w = std::max(max_w, std::abs(r.state[4]));
+                });
+    INFO("start " << start.transpose());
+    CHECK(loop.goal_reached());
+  }
+  CHECK(max_v <= 0.6 * (1 + 1e-9));
+  CHECK(max_w <= 1.7 * (1 + 1e-9));
+  CHECK(max_v > 0.5);  // the bounds are used, not undercut
+  CHECK(max_w > 0.6);
+}
