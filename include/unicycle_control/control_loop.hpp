@@ -6,12 +6,15 @@
 /// and recent switch times (the previous law is what the controller's hysteresis needs), and
 /// tells when the goal is reached. update() never allocates and never throws; a non-finite
 /// measurement gives a zero command and LoopStatus::kInvalidMeasurement, never a NaN command.
+/// The goal may be re-estimated during a run (update_goal(): a dock's pose from perception)
+/// without restarting the manoeuvre.
 #pragma once
 
 #include "unicycle_control/detail/aliases.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <optional>
 
 #include "unicycle_control/control_output.hpp"
@@ -48,13 +51,30 @@ struct ControlLoopParams {
   /// Off (default) or the bounds of the safety guard; once tripped, the loop commands the
   /// controller's stop() until reset() or set_goal().
   std::optional<SafetyGuard<Scalar>> safety;
+  /// A goal update (update_goal()) that moves the goal's position by more than this [m], > 0,
+  /// restarts the manoeuvre as set_goal() does and is reported as GoalUpdate::kRestarted;
+  /// +∞ (default): never.
+  Scalar goal_jump_distance = std::numeric_limits<Scalar>::infinity();
+  /// The same for the goal's heading, the change wrapped into (−π, π] [rad], > 0; +∞ (default):
+  /// never.
+  Scalar goal_jump_heading = std::numeric_limits<Scalar>::infinity();
 
   /// @throws InvalidParameter naming the first invalid field.
   void validate() const {
     tolerance.validate();
     GoalLatch<Pose<Scalar>>::validate_settle_updates(settle_updates);
     if (safety) safety->validate();
+    detail::require_positive_bound("ControlLoopParams::goal_jump_distance", goal_jump_distance);
+    detail::require_positive_bound("ControlLoopParams::goal_jump_heading", goal_jump_heading);
   }
+};
+
+/// @brief What ControlLoop::update_goal() did with a new estimate of the goal.
+enum class GoalUpdate {
+  kUpdated,    ///< taken, within the jump bounds: the manoeuvre goes on
+  kRestarted,  ///< taken, beyond a jump bound: the loop was reset as by set_goal()
+  kStale,      ///< stamped before the last estimate taken: ignored
+  kRejected,   ///< not finite (goal or stamp): ignored
 };
 
 /// @brief A switched controller (KinematicController, DynamicController or
@@ -95,13 +115,55 @@ class ControlLoop {
     if (limits_) limits_->validate();
   }
 
-  /// @brief Sets a new goal (x_g, y_g, θ_g) and resets the loop.
+  /// @brief Sets a new goal (x_g, y_g, θ_g) and resets the loop (and forgets the last goal
+  /// update's stamp).
   /// @return false, leaving the goal unchanged, if @p goal is not finite.
   bool set_goal(const Pose<Scalar>& goal) noexcept {
     if (!all_finite(goal)) return false;
     goal_ = GoalFrame<Scalar>(goal);
     reset();
+    has_goal_stamp_ = false;
     return true;
+  }
+
+  /// @brief Takes a new estimate of the goal during a run (a dock's pose from perception)
+  /// without restarting the manoeuvre, unless it moved by more than the jump bounds
+  /// (ControlLoopParams::goal_jump_distance, goal_jump_heading).
+  ///
+  /// Recomputed: the goal's frame, so the next update() sees the state relative to @p goal.
+  /// Kept: the active law (the hysteresis), the switch count and log, the goal-reached and
+  /// safety latches, and the heading representation: the continuous heading relative to the
+  /// goal moves by the goal heading's change wrapped into (−π, π], never by 2π. An estimate
+  /// equal to the current goal changes nothing. The goal latch's settle window and the safety
+  /// guard's start keep what they saw relative to the earlier estimates.
+  GoalUpdate update_goal(const Pose<Scalar>& goal) noexcept {
+    using std::abs;
+    using std::hypot;
+    if (!all_finite(goal)) return GoalUpdate::kRejected;
+    const Pose<Scalar>& old = goal_.goal();
+    const Scalar moved = hypot(Scalar(goal[state_index::kX] - old[state_index::kX]),
+                               Scalar(goal[state_index::kY] - old[state_index::kY]));
+    const Scalar turned = wrap_angle(Scalar(goal[state_index::kTheta] - old[state_index::kTheta]));
+    if (moved > params_.goal_jump_distance || abs(turned) > params_.goal_jump_heading) {
+      goal_ = GoalFrame<Scalar>(goal);
+      reset();
+      return GoalUpdate::kRestarted;
+    }
+    goal_ = GoalFrame<Scalar>(goal);
+    if (started_) heading_.shift(-turned);
+    return GoalUpdate::kUpdated;
+  }
+
+  /// @brief update_goal() for an estimate made at time @p stamp [s] (its measurement's time,
+  /// not its arrival's): one older than the last stamped estimate taken is ignored, so
+  /// estimates that arrive out of order never move the goal back.
+  GoalUpdate update_goal(const Pose<Scalar>& goal, const Scalar& stamp) noexcept {
+    if (!detail::is_finite(stamp) || !all_finite(goal)) return GoalUpdate::kRejected;
+    if (has_goal_stamp_ && stamp < goal_stamp_) return GoalUpdate::kStale;
+    const GoalUpdate result = update_goal(goal);
+    goal_stamp_ = stamp;
+    has_goal_stamp_ = true;
+    return result;
   }
 
   /// @brief Forgets the active law, switches, heading history, goal-reached and safety latches
@@ -204,8 +266,10 @@ class ControlLoop {
   SafetyMonitor<Scalar> safety_;
   SafetyBrake<Scalar> brake_;  // the safety stop's brake, checked against the response
   HeadingUnwrapper<Scalar> heading_;
-  bool started_ = false;  // the heading and the safety monitor have their start
-  bool has_law_ = false;  // the controller has chosen a law (its hysteresis needs it)
+  bool started_ = false;         // the heading and the safety monitor have their start
+  bool has_law_ = false;         // the controller has chosen a law (its hysteresis needs it)
+  bool has_goal_stamp_ = false;  // a stamped goal update was taken since set_goal()
+  Scalar goal_stamp_ = Scalar(0);
   Law law_ = Law::kSingularity;
   LoopStatus status_ = LoopStatus::kRunning;
   Input command_ = Input::Zero();

@@ -33,7 +33,14 @@ class HeadingUnwrapper {
     return heading_;
   }
 
-  /// @brief The continuous heading [rad] after the last start() or update().
+  /// @brief Adds @p delta [rad] to the continuous heading, not to the last measurement: the
+  /// heading is measured from a goal heading that moved by −@p delta (ControlLoop::update_goal).
+  /// @return the continuous heading
+  Scalar shift(const Scalar& delta) noexcept {
+    heading_ += delta;
+    return heading_;
+  }
+  /// @brief The continuous heading [rad] after the last start(), update() or shift().
   const Scalar& heading() const noexcept { return heading_; }
 
  private:

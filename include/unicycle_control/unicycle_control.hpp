@@ -28,6 +28,7 @@
 #include "unicycle_control/simulation.hpp"
 #include "unicycle_control/singularity_measure.hpp"
 #include "unicycle_control/state.hpp"
+#include "unicycle_control/static_pose_filter.hpp"
 #include "unicycle_control/sufficient_conditions.hpp"
 #include "unicycle_control/switch_log.hpp"
 #include "unicycle_control/switched_controller.hpp"

@@ -27,6 +27,14 @@ void require_positive(const char* field, const Scalar& value) {
   }
 }
 
+/// @throws InvalidParameter unless @p value is strictly positive; +∞ (no bound) is allowed.
+template <typename Scalar>
+void require_positive_bound(const char* field, const Scalar& value) {
+  if (!(value > Scalar(0))) {
+    throw InvalidParameter(field, format_value(value), "must be > 0 (+inf: no bound)");
+  }
+}
+
 /// @throws InvalidParameter unless @p value is finite and not negative.
 template <typename Scalar>
 void require_non_negative(const char* field, const Scalar& value) {
