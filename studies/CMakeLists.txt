@@ -20,7 +20,7 @@ target_include_directories(unicycle_control_studies_core INTERFACE ${CMAKE_CURRE
 target_link_libraries(unicycle_control_studies_core INTERFACE
   unicycle_control::unicycle_control CLI11::CLI11 Threads::Threads)
 
-foreach(study robustness sweep compare)
+foreach(study robustness sweep compare dock)
   add_executable(${study} ${study}.cpp)
   target_link_libraries(${study} PRIVATE unicycle_control_studies_core unicycle_control_dev_options)
 endforeach()

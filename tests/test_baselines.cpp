@@ -1,11 +1,13 @@
 // The comparison's baselines (studies/baselines): Nav2's graceful controller against the values
 // of navigation2's own tests (test_graceful_controller.cpp, test_egopolar.cpp at a3a97043), the
 // polar law against values worked by hand from move_to_pose.py, and both parking the kinematic
-// robot through the library's sampled loop.
+// robot through the library's sampled loop; opennav_docking's approach against its sources'
+// defaults and its pose filter's test (test_pose_filter.cpp), and its docking server's rules.
 #include <catch2/catch.hpp>
 #include <cmath>
 
 #include "graceful.hpp"
+#include "opennav_docking.hpp"
 #include "polar.hpp"
 #include "unicycle_control/kinematic_model.hpp"
 #include "unicycle_control/sampled_simulation.hpp"
@@ -159,4 +161,148 @@ TEST_CASE("both baselines bring the kinematic robot to the goal through the samp
                                         ideal, [](const auto&) {});
     CHECK(std::hypot(q[0], q[1]) <= 0.05);
   }
+}
+
+TEST_CASE("graceful backward egocentric polar coordinates match navigation2's test values",
+          "[baselines]") {
+  // test_egopolar.cpp, constructorFromPosesBackward.
+  const auto e =
+      baselines::EgoPolar::of(uc::Posed(-3.0, -4.0, 0.8), uc::Posed(1.0, 1.0, -0.2), true);
+  CHECK(e.r == Approx(6.4031243).epsilon(1e-7));
+  CHECK(e.phi == Approx(-0.096055523).margin(1e-6));  // navigation2's float rounding
+  CHECK(e.delta == Approx(-1.0960555).margin(1e-6));
+}
+
+TEST_CASE("graceful backwards drives with v below zero and mirrors the forward command",
+          "[baselines]") {
+  // A target straight behind, turned by pi, is the forward case seen from the other end:
+  // calculateRegularVelocity negates both the curvature and v.
+  const GracefulParams p = nav2_test_params();
+  const uc::Velocityd fwd =
+      baselines::graceful_velocity(p, uc::Posed(2.0, 0.5, 0.3), uc::Posed::Zero());
+  const uc::Velocityd back = baselines::graceful_velocity(
+      p, uc::Posed(-2.0, -0.5, 0.3), uc::Posed::Zero(), true);  // rotated by pi about the robot
+  CHECK(back[0] == Approx(-fwd[0]).margin(1e-12));
+  CHECK(back[1] == Approx(fwd[1]).margin(1e-12));
+  CHECK(back[0] < 0);
+}
+
+TEST_CASE("opennav docking defaults are its sources' values", "[baselines]") {
+  // controller.cpp, parameter_handler.cpp, simple_charging_dock.cpp, docking_server.cpp
+  const baselines::OpennavDockingParams p;
+  CHECK(p.k_phi == 3.0);
+  CHECK(p.k_delta == 2.0);
+  CHECK(p.beta == 0.4);
+  CHECK(p.lambda == 2.0);
+  CHECK(p.v_linear_min == 0.1);
+  CHECK(p.v_linear_max == 0.25);
+  CHECK(p.v_angular_max == 0.75);
+  CHECK(p.slowdown_radius == 0.25);
+  CHECK(p.deceleration_max == 2.5);
+  CHECK(p.initial_perception_timeout == 5.0);
+  CHECK(p.dock_approach_timeout == 30.0);
+  CHECK(p.undock_linear_tolerance == 0.05);
+  CHECK(p.undock_angular_tolerance == 0.05);
+  CHECK(p.max_retries == 3);
+  CHECK(p.docking_threshold == 0.05);
+  CHECK(p.staging_x_offset == -0.7);
+  CHECK(p.staging_yaw_offset == 0.0);
+  CHECK(p.filter_coef == 0.1);
+  CHECK(p.external_detection_timeout == 1.0);
+  CHECK(p.backward_projection == 0.25);
+  const GracefulParams law = p.law();
+  CHECK(law.k_phi == 3.0);
+  CHECK(law.v_linear_max == 0.25);
+  CHECK(law.slowdown_radius == 0.25);
+}
+
+TEST_CASE("opennav pose filter matches navigation2's test values", "[baselines]") {
+  // test_pose_filter.cpp: coef 0.5, timeout 1 s
+  baselines::OpennavPoseFilter filter(0.5, 1.0);
+  uc::Posed pose = filter.update(uc::Posed(1.0, 3.0, 0.0), 1.0);
+  CHECK(pose == uc::Posed(1.0, 3.0, 0.0));
+  pose = filter.update(uc::Posed(2.0, 4.0, 0.5), 1.0 + 500e-9);
+  CHECK(pose[0] == Approx(1.5).margin(1e-4));
+  CHECK(pose[1] == Approx(3.5).margin(1e-4));
+  CHECK(pose[2] == Approx(0.25).margin(1e-4));
+  pose = filter.update(uc::Posed(2.0, 4.0, 0.5), 1.0 + 500e-9);  // the same measurement again
+  CHECK(pose[0] == Approx(1.75).margin(1e-4));
+  CHECK(pose[1] == Approx(3.75).margin(1e-4));
+  CHECK(pose[2] == Approx(0.375).margin(1e-4));
+  pose = filter.update(uc::Posed(2.0, 4.0, 0.5), 3.0);  // past the timeout: the measurement
+  CHECK(pose[0] == Approx(2.0).margin(1e-4));
+  CHECK(pose[1] == Approx(4.0).margin(1e-4));
+  baselines::OpennavPoseFilter none(0.0, 1.0);
+  CHECK(none.update(uc::Posed(1.0, 3.0, 0.2), 1.0) == uc::Posed(1.0, 3.0, 0.2));
+  // the yaw's slerp goes the short way round pi
+  baselines::OpennavPoseFilter wrap(0.5, 1.0);
+  wrap.update(uc::Posed(0, 0, EIGEN_PI - 0.1), 0);
+  CHECK(std::abs(uc::wrap_angle(wrap.update(uc::Posed(0, 0, -EIGEN_PI + 0.1), 0)[2] - EIGEN_PI)) <
+        1e-12);
+}
+
+TEST_CASE("opennav docking loop: the staging pose, the projected target, the docked check",
+          "[baselines]") {
+  baselines::OpennavDockingParams p;
+  const uc::Posed dock(1.0, 2.0, 0.5);
+  baselines::OpennavDockingLoop loop(p, dock);
+  // getStagingPose: 0.7 m behind the dock along its yaw
+  CHECK(loop.staging_pose()[0] == Approx(1.0 - 0.7 * std::cos(0.5)).margin(1e-15));
+  CHECK(loop.staging_pose()[1] == Approx(2.0 - 0.7 * std::sin(0.5)).margin(1e-15));
+  // no detection yet: waits (zero), then gives up after initial_perception_timeout
+  const uc::Posed robot(1.0 - 1.0 * std::cos(0.5), 2.0 - 1.0 * std::sin(0.5), 0.5);
+  CHECK(loop.update(0.0, robot).command.isZero());
+  CHECK(loop.update(5.0, robot).status == uc::LoopStatus::kRunning);
+  CHECK(loop.update(5.02, robot).status == uc::LoopStatus::kSafetyStop);
+  CHECK(loop.failure() == baselines::OpennavFailure::kFailedToDetectDock);
+
+  baselines::OpennavDockingLoop approach(p, dock);
+  approach.perceive(dock, 0.0);
+  // on the axis facing the dock, 1 m out: the target 1.25 m ahead, straight: full speed, no turn
+  const auto out = approach.update(0.0, robot);
+  CHECK(out.command[0] == Approx(0.25).margin(1e-12));
+  CHECK(out.command[1] == Approx(0.0).margin(1e-12));
+  // inside docking_threshold of the (filtered) dock pose: docked, zero from then on
+  const uc::Posed close(1.0 - 0.049 * std::cos(0.5), 2.0 - 0.049 * std::sin(0.5), 0.5);
+  const auto docked = approach.update(0.02, close);
+  CHECK(docked.command.isZero());
+  CHECK(docked.status == uc::LoopStatus::kGoalReached);
+  CHECK(approach.docked());
+  CHECK(approach.update(0.04, robot).command.isZero());
+
+  // backwards: the robot's rear to the dock, v < 0
+  p.dock_backwards = true;
+  baselines::OpennavDockingLoop back(p, dock);
+  back.perceive(dock, 0.0);
+  const uc::Posed rear(robot[0], robot[1], 0.5 + EIGEN_PI);
+  const auto b = back.update(0.0, rear);
+  CHECK(b.command[0] == Approx(-0.25).margin(1e-12));
+  CHECK(b.command[1] == Approx(0.0).margin(1e-9));
+}
+
+TEST_CASE("opennav docking loop retries after its approach timeout and then gives up",
+          "[baselines]") {
+  baselines::OpennavDockingParams p;
+  p.max_retries = 1;
+  const uc::Posed dock = uc::Posed::Zero();
+  baselines::OpennavDockingLoop loop(p, dock);
+  const uc::Posed stuck(-0.3, 0.0, 0.0);  // a robot that never moves, short of the dock
+  double t = 0;
+  loop.perceive(dock, t);
+  loop.update(t, stuck);
+  t = 30.0 + 0.02;  // past dock_approach_timeout
+  loop.perceive(dock, t);
+  loop.update(t, stuck);  // FailedToControl: the first retry, back to the staging pose
+  CHECK(loop.retries() == 1);
+  const auto reset = loop.update(t + 0.02, stuck);
+  CHECK(reset.command[0] < 0);  // resetApproach backs out to the staging pose, 0.7 m out
+  // at the staging pose: the approach again
+  loop.perceive(dock, t + 0.04);
+  const auto again = loop.update(t + 0.04, uc::Posed(-0.7, 0.0, 0.0));
+  CHECK(again.command[0] > 0);
+  CHECK(again.status == uc::LoopStatus::kRunning);
+  // a stale detection (older than external_detection_timeout) is a failure: retries used up
+  const auto lost = loop.update(t + 1.1, uc::Posed(-0.7, 0.0, 0.0));
+  CHECK(lost.status == uc::LoopStatus::kSafetyStop);
+  CHECK(loop.failure() == baselines::OpennavFailure::kFailedToDetectDock);
 }

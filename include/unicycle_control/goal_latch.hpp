@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cmath>
+#include <limits>
 
 #include "unicycle_control/detail/aliases.hpp"
 #include "unicycle_control/detail/validation.hpp"
@@ -20,6 +21,9 @@ struct GoalTolerance {
   Scalar heading = Scalar(EIGEN_PI / 180);  ///< |θ − θg| wrapped [rad], > 0 (1°)
   Scalar speed = Scalar(0.01);              ///< |v| [m/s], > 0 (dynamic state only)
   Scalar turn_rate = Scalar(0.01);          ///< |ω| [rad/s], > 0 (dynamic state only)
+  /// |y| in the goal's frame: sideways from the line through the goal along its heading [m],
+  /// > 0; +∞ (default): the position bound alone. A dock asks for less sideways than along.
+  Scalar lateral = std::numeric_limits<Scalar>::infinity();
 
   /// @throws InvalidParameter naming the first invalid field.
   void validate() const {
@@ -27,15 +31,16 @@ struct GoalTolerance {
     detail::require_positive("GoalTolerance::heading", heading);
     detail::require_positive("GoalTolerance::speed", speed);
     detail::require_positive("GoalTolerance::turn_rate", turn_rate);
+    detail::require_positive_bound("GoalTolerance::lateral", lateral);
   }
 
   /// @brief Whether a pose seen from the goal's frame (GoalFrame::relative) is within the
-  /// position and heading bounds; θ is wrapped first.
+  /// position, lateral and heading bounds; θ is wrapped first.
   bool contains(const Pose<Scalar>& relative) const noexcept {
     using std::abs;
     const Scalar x = relative[state_index::kX];
     const Scalar y = relative[state_index::kY];
-    return x * x + y * y <= position * position &&
+    return x * x + y * y <= position * position && abs(y) <= lateral &&
            abs(wrap_angle(relative[state_index::kTheta])) <= heading;
   }
 

@@ -8,6 +8,7 @@
 #include "unicycle_control/dynamic_controller.hpp"
 #include "unicycle_control/dynamic_laws.hpp"
 #include "unicycle_control/dynamic_model.hpp"
+#include "unicycle_control/docking_loop.hpp"
 #include "unicycle_control/dynamic_model_params.hpp"
 #include "unicycle_control/error.hpp"
 #include "unicycle_control/goal_frame.hpp"

@@ -47,14 +47,15 @@ struct GracefulParams {
   double yaw_goal_tolerance = 0.25;  // [rad] (SimpleGoalChecker)
 };
 
-/// Egocentric polar coordinates of a target seen from the robot (ego_polar_coords.hpp, forward):
-/// r the distance, phi the target's heading and delta the robot's, both from the line of sight.
+/// Egocentric polar coordinates of a target seen from the robot (ego_polar_coords.hpp): r the
+/// distance, phi the target's heading and delta the robot's, both from the line of sight (turned
+/// by pi when moving backwards).
 struct EgoPolar {
   double r, phi, delta;
-  static EgoPolar of(const uc::Posed& target, const uc::Posed& current) {
+  static EgoPolar of(const uc::Posed& target, const uc::Posed& current, bool backward = false) {
     const double dx = target[0] - current[0];
     const double dy = target[1] - current[1];
-    const double line_of_sight = std::atan2(-dy, dx);
+    const double line_of_sight = std::atan2(-dy, dx) + (backward ? EIGEN_PI : 0.0);
     return {std::sqrt(dx * dx + dy * dy), uc::wrap_angle(target[2] + line_of_sight),
             uc::wrap_angle(current[2] + line_of_sight)};
   }
@@ -68,15 +69,18 @@ inline double graceful_curvature(const GracefulParams& p, double r, double phi, 
   return -1.0 / r * (prop_term + feedback_term);
 }
 
-/// SmoothControlLaw::calculateRegularVelocity (forward): (v, omega) towards @p target.
+/// SmoothControlLaw::calculateRegularVelocity: (v, omega) towards @p target, forwards or (v < 0)
+/// backwards.
 inline uc::Velocityd graceful_velocity(const GracefulParams& p, const uc::Posed& target,
-                                       const uc::Posed& current) {
-  const EgoPolar e = EgoPolar::of(target, current);
-  const double curvature = graceful_curvature(p, e.r, e.phi, e.delta);
+                                       const uc::Posed& current, bool backward = false) {
+  const EgoPolar e = EgoPolar::of(target, current, backward);
+  double curvature = graceful_curvature(p, e.r, e.phi, e.delta);
+  if (backward) curvature = -curvature;
   double v = p.v_linear_max / (1.0 + p.beta * std::pow(std::fabs(curvature), p.lambda));
   v = std::min(p.v_linear_max * (e.r / p.slowdown_radius), v);
   v = std::min(std::sqrt(2 * e.r * p.deceleration_max), v);
   v = std::clamp(v, p.v_linear_min, p.v_linear_max);
+  if (backward) v = -v;
   const double w = std::clamp(curvature * v, -p.v_angular_max, p.v_angular_max);
   v = curvature != 0.0 ? w / curvature : v;
   return {v, w};

@@ -1,0 +1,218 @@
+/// @file
+/// @brief Docking: a control loop whose goal is a dock's pose as perception reports it (noisy,
+/// late, better as the robot gets closer), arriving forwards or backwards.
+///
+/// The dock's pose is the robot's pose when docked forwards: its heading points into the dock.
+/// Backwards, the robot arrives with its rear first, its heading the dock's plus π. Each
+/// measurement of the dock goes into a StaticPoseFilter (the dock does not move; a measurement
+/// from closer counts for more) and its estimate into ControlLoop::update_goal(), so noise moves
+/// the goal by the estimate's error, not the measurement's, and never restarts the manoeuvre.
+#pragma once
+
+#include "unicycle_control/detail/aliases.hpp"
+
+#include <cmath>
+#include <optional>
+
+#include "unicycle_control/control_loop.hpp"
+#include "unicycle_control/static_pose_filter.hpp"
+
+namespace unicycle_control {
+
+/// @brief Which end of the robot enters the dock.
+enum class DockDirection {
+  kForward,   ///< the front: the robot's heading is the dock's when docked
+  kBackward,  ///< the rear: the robot's heading is the dock's plus π
+};
+
+/// @brief The robot's pose when docked at @p dock in @p direction: the dock's pose forwards,
+/// with the heading turned by π (wrapped into (−π, π]) backwards.
+template <typename Scalar>
+Pose<Scalar> docked_pose(const Pose<Scalar>& dock, DockDirection direction) noexcept {
+  Pose<Scalar> goal = dock;
+  if (direction == DockDirection::kBackward) {
+    goal[state_index::kTheta] = wrap_angle(Scalar(dock[state_index::kTheta] + Scalar(EIGEN_PI)));
+  }
+  return goal;
+}
+
+/// @brief What a DockingLoop adds to its ControlLoop's parameters.
+template <typename Scalar>
+struct DockingParams {
+  DockDirection direction = DockDirection::kForward;  ///< which end enters the dock
+  StaticPoseFilterParams<Scalar> filter;              ///< when the dock counts as moved
+  /// The approach pose: on the dock's axis this far in front of the docked pose [m], > 0. A
+  /// robot off the axis is brought onto it here first, so the last stretch is straight in.
+  Scalar approach_distance = Scalar(0.6);
+  /// On the axis: within this distance of it [m], > 0, ...
+  Scalar axis_lateral = Scalar(0.005);
+  /// ... and this close to the docked heading [rad], > 0 (1°), in front of the dock; from there
+  /// the goal is the docked pose.
+  Scalar axis_heading = Scalar(EIGEN_PI / 180);
+
+  /// In the last stretch of the second leg, this close to the docked pose along the axis [m],
+  /// >= 0, the goal takes no more updates: a dock that seems to move sideways there could only
+  /// be reached by a manoeuvre through it (the estimate is then within a few of its σ anyway).
+  Scalar freeze_distance = Scalar(0.1);
+
+  /// @throws InvalidParameter naming the first invalid field.
+  void validate() const {
+    filter.validate();
+    detail::require_positive("DockingParams::approach_distance", approach_distance);
+    detail::require_non_negative("DockingParams::freeze_distance", freeze_distance);
+    detail::require_positive("DockingParams::axis_lateral", axis_lateral);
+    detail::require_positive("DockingParams::axis_heading", axis_heading);
+  }
+};
+
+/// @brief Where a DockingLoop is in its manoeuvre.
+enum class DockingPhase {
+  kWaiting,    ///< the dock not yet measured: command zero
+  kApproach,   ///< to the approach pose on the dock's axis
+  kInsertion,  ///< along the axis to the docked pose
+};
+
+/// @brief A ControlLoop driving to a dock whose pose is measured during the run, in two legs:
+/// to the approach pose on the dock's axis (DockingParams::approach_distance in front of it),
+/// then, once on the axis (within axis_lateral and axis_heading, in front of the dock), along
+/// it to the docked pose. A pose-stabilising law from a sideways offset manoeuvres as in
+/// parallel parking, past its goal and back; the first leg keeps that in front of the dock, and
+/// from the axis the practical mode drives straight in (driving first holds the heading on the
+/// line through the goal).
+///
+/// perceive() takes each measurement of the dock with its standard deviations (the sensor's, at
+/// the distance it was taken from) and the time it was taken; update() is the loop's update()
+/// towards the current leg's goal. Before the first measurement update() commands zero
+/// (LoopStatus::kRunning, DockingPhase::kWaiting). A measurement the filter takes as the dock
+/// having moved (StaticPoseFilterParams::restart_sigmas) restarts the estimate from it; the
+/// loop restarts too where that moves its goal beyond ControlLoopParams::goal_jump_distance or
+/// goal_jump_heading, and then judges again which leg it is on.
+template <typename Controller>
+class DockingLoop {
+ public:
+  using Loop = ControlLoop<Controller>;
+  using State = typename Loop::State;
+  using Input = typename Loop::Input;
+  using Scalar = typename Loop::Scalar;
+  using Output = typename Loop::Output;
+  using Limits = typename Loop::Limits;
+
+  /// @throws InvalidParameter if any parameter is invalid.
+  explicit DockingLoop(const typename Controller::Params& controller = {},
+                       const ControlLoopParams<Scalar>& params = {},
+                       const DockingParams<Scalar>& docking = {},
+                       const std::optional<Limits>& limits = std::nullopt)
+      : loop_(controller, params, limits),
+        docking_(detail::validated(docking)),
+        filter_(docking_.filter) {}
+
+  /// @brief Takes a measurement @p dock of the dock's pose, made at time @p stamp [s], with
+  /// standard deviations @p position_sigma [m] (of x and of y) and @p heading_sigma [rad].
+  /// @return what the loop did with the new estimate: kRestarted for the first (the loop
+  /// starts) and for a jump; kRejected for a measurement the filter refused (not finite, or a σ
+  /// not finite and > 0); kStale for one older than the last taken
+  GoalUpdate perceive(const Pose<Scalar>& dock, const Scalar& position_sigma,
+                      const Scalar& heading_sigma, const Scalar& stamp) noexcept {
+    if (!detail::is_finite(stamp)) return GoalUpdate::kRejected;
+    if (has_dock() && stamp < stamp_) return GoalUpdate::kStale;
+    const auto result = filter_.update(dock, position_sigma, heading_sigma);
+    if (result == StaticPoseFilter<Scalar>::Result::kRejected) return GoalUpdate::kRejected;
+    stamp_ = stamp;
+    if (result == StaticPoseFilter<Scalar>::Result::kStarted) {
+      phase_ = DockingPhase::kApproach;
+      frozen_ = false;
+      loop_.set_goal(leg_goal());
+      return GoalUpdate::kRestarted;
+    }
+    if (frozen_) return GoalUpdate::kUpdated;  // taken by the filter, not by the goal
+    const GoalUpdate update = loop_.update_goal(leg_goal(), stamp);
+    if (update == GoalUpdate::kRestarted) {
+      phase_ = DockingPhase::kApproach;
+      loop_.set_goal(leg_goal());
+    }
+    return update;
+  }
+
+  /// @brief One control period: the loop's update() towards the current leg's goal, or zero
+  /// before the dock is seen.
+  Output update(const Scalar& t, const State& measured) noexcept {
+    if (phase_ == DockingPhase::kWaiting) {
+      return {Input::Zero(), Law::kSingularity, LoopStatus::kRunning};
+    }
+    if (phase_ == DockingPhase::kApproach && (on_axis(measured) || loop_.goal_reached())) {
+      phase_ = DockingPhase::kInsertion;
+      loop_.set_goal(leg_goal());
+    }
+    if (phase_ == DockingPhase::kInsertion && !frozen_) {
+      frozen_ = along_distance(measured) <= docking_.freeze_distance;
+    }
+    return loop_.update(t, measured);
+  }
+
+  /// @brief Forgets the dock's estimate and resets the loop.
+  void reset() noexcept {
+    filter_.reset();
+    loop_.reset();
+    phase_ = DockingPhase::kWaiting;
+    frozen_ = false;
+  }
+
+  /// @brief The leg the loop is on.
+  DockingPhase phase() const noexcept { return phase_; }
+  /// @brief Whether the dock has been measured since construction or reset().
+  bool has_dock() const noexcept { return filter_.has_estimate(); }
+  /// @brief The dock's estimated pose (valid once has_dock()).
+  const Pose<Scalar>& dock() const noexcept { return filter_.estimate(); }
+  /// @brief The dock pose's estimate and its σ.
+  const StaticPoseFilter<Scalar>& filter() const noexcept { return filter_; }
+  /// @brief The control loop (its goal is the current leg's).
+  const Loop& loop() const noexcept { return loop_; }
+  /// @brief Whether the loop has reached the docked pose of the estimate.
+  bool docked() const noexcept {
+    return phase_ == DockingPhase::kInsertion && loop_.goal_reached();
+  }
+  /// @brief The docking parameters, as validated by the constructor.
+  const DockingParams<Scalar>& docking() const noexcept { return docking_; }
+
+ private:
+  // The docked pose of the estimate, or the approach pose approach_distance in front of it.
+  Pose<Scalar> leg_goal() const noexcept {
+    using std::cos;
+    using std::sin;
+    Pose<Scalar> goal = docked_pose(filter_.estimate(), docking_.direction);
+    if (phase_ == DockingPhase::kApproach) {
+      const Scalar psi = filter_.estimate()[state_index::kTheta];
+      goal[state_index::kX] -= docking_.approach_distance * cos(psi);
+      goal[state_index::kY] -= docking_.approach_distance * sin(psi);
+    }
+    return goal;
+  }
+  // The robot's distance in front of the dock along its axis [m] (negative past it).
+  Scalar along_distance(const State& measured) const noexcept {
+    const Pose<Scalar> pose = measured.template head<3>();
+    return -to_goal_frame(pose, filter_.estimate())[state_index::kX];
+  }
+  // In front of the dock, within axis_lateral of its axis and axis_heading of the docked heading.
+  bool on_axis(const State& measured) const noexcept {
+    using std::abs;
+    Pose<Scalar> pose = measured.template head<3>();
+    const Pose<Scalar> in_dock = to_goal_frame(pose, filter_.estimate());
+    const Pose<Scalar> docked = docked_pose(filter_.estimate(), docking_.direction);
+    const Scalar heading =
+        wrap_angle(Scalar(pose[state_index::kTheta] - docked[state_index::kTheta]));
+    return in_dock[state_index::kX] <= Scalar(0) &&
+           abs(in_dock[state_index::kY]) <= docking_.axis_lateral &&
+           abs(heading) <= docking_.axis_heading;
+  }
+
+  Loop loop_;
+  DockingParams<Scalar> docking_;
+  StaticPoseFilter<Scalar> filter_;
+  DockingPhase phase_ = DockingPhase::kWaiting;
+  bool frozen_ = false;  // the goal takes no more updates (freeze_distance)
+  Scalar stamp_ = Scalar(0);
+};
+
+UNICYCLE_CONTROL_SCALAR_ALIASES(DockingParams);
+
+}  // namespace unicycle_control

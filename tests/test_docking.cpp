@@ -1,0 +1,212 @@
+// DockingLoop: the docked pose forwards and backwards, the two legs (the approach pose on the
+// dock's axis, then along it), the goal frozen in the last stretch, bad measurements ignored, and
+// the manoeuvre from seeded staging starts in both directions: never past the dock, on the axis
+// before the last 0.2 m, docked within the dock's tolerance.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <limits>
+#include <random>
+
+#include "test_support.hpp"
+#include "unicycle_control/docking_loop.hpp"
+#include "unicycle_control/dynamic_model.hpp"
+#include "unicycle_control/error.hpp"
+#include "unicycle_control/kinematic_model.hpp"
+#include "unicycle_control/practical_controller.hpp"
+#include "unicycle_control/practical_tuning.hpp"
+#include "unicycle_control/sampled_simulation.hpp"
+
+using namespace unicycle_control;
+
+namespace {
+
+using test_support::kDegree;
+using test_support::kPi;
+
+PracticalKinematicParamsd kinematic_params() {
+  KinematicRobotd robot;
+  robot.max_speed = 0.25;
+  robot.max_turn_rate = 0.75;
+  robot.control_period = 0.02;
+  return tune_practical(robot);
+}
+
+ControlLoopParamsd docking_loop_params() {
+  ControlLoopParamsd p = practical_loop_params<double>();
+  p.tolerance.position = 0.005;
+  p.tolerance.lateral = 0.001;
+  p.tolerance.heading = 0.5 * kDegree;
+  return p;
+}
+
+using KinematicDocking = DockingLoop<PracticalKinematicControllerd>;
+
+}  // namespace
+
+TEST_CASE("the docked pose is the dock's forwards and turned by pi backwards", "[docking]") {
+  const Posed dock(1, 2, 3.0);
+  CHECK(docked_pose(dock, DockDirection::kForward) == dock);
+  const Posed back = docked_pose(dock, DockDirection::kBackward);
+  CHECK(back[0] == 1);
+  CHECK(back[1] == 2);
+  CHECK(back[2] == Approx(3.0 + kPi - 2 * kPi).margin(1e-15));
+  CHECK(std::abs(back[2]) <= kPi);
+}
+
+TEST_CASE("docking waits for the dock then goes to the approach pose on its axis", "[docking]") {
+  for (const DockDirection direction : {DockDirection::kForward, DockDirection::kBackward}) {
+    DockingParamsd d;
+    d.direction = direction;
+    d.approach_distance = 0.6;
+    KinematicDocking loop(kinematic_params(), docking_loop_params(), d);
+    CHECK(loop.phase() == DockingPhase::kWaiting);
+    const auto idle = loop.update(0, Posed(-1, 0.2, 0.1));
+    CHECK(idle.command.isZero());
+    CHECK_FALSE(loop.has_dock());
+    const double psi = 0.4;
+    CHECK(loop.perceive(Posed(1, 1, psi), 0.01, 0.01, 0) == GoalUpdate::kRestarted);
+    CHECK(loop.phase() == DockingPhase::kApproach);
+    // 0.6 m in front of the dock along its axis, at the docked heading
+    const Posed goal = loop.loop().goal();
+    CHECK(goal[0] == Approx(1 - 0.6 * std::cos(psi)).margin(1e-15));
+    CHECK(goal[1] == Approx(1 - 0.6 * std::sin(psi)).margin(1e-15));
+    CHECK(goal[2] == Approx(docked_pose(Posed(1, 1, psi), direction)[2]).margin(1e-15));
+    // a robot already on the axis in front of the dock, aligned: the second leg at once
+    const double heading = goal[2];
+    const Posed on_axis(1 - 1.2 * std::cos(psi) + 0.003 * std::sin(psi),
+                        1 - 1.2 * std::sin(psi) - 0.003 * std::cos(psi), heading + 0.5 * kDegree);
+    loop.update(0.02, on_axis);
+    CHECK(loop.phase() == DockingPhase::kInsertion);
+    CHECK(loop.loop().goal() == docked_pose(Posed(1, 1, psi), direction));
+  }
+}
+
+TEST_CASE("docking stays on the first leg off the axis or past the dock", "[docking]") {
+  KinematicDocking loop(kinematic_params(), docking_loop_params());
+  loop.perceive(Posed(0, 0, 0), 0.01, 0.01, 0);
+  loop.update(0, Posed(-1, 0.006, 0));  // 6 mm off the axis
+  CHECK(loop.phase() == DockingPhase::kApproach);
+  loop.update(0.02, Posed(-1, 0, 1.1 * kDegree));  // turned
+  CHECK(loop.phase() == DockingPhase::kApproach);
+  loop.update(0.04, Posed(0.001, 0, 0));  // past the dock's face
+  CHECK(loop.phase() == DockingPhase::kApproach);
+}
+
+TEST_CASE("docking takes goal updates until the last stretch then holds the goal", "[docking]") {
+  DockingParamsd d;
+  d.freeze_distance = 0.1;
+  KinematicDocking loop(kinematic_params(), docking_loop_params(), d);
+  loop.perceive(Posed(0, 0, 0), 0.01, 0.01, 0);
+  loop.update(0, Posed(-0.5, 0, 0));
+  REQUIRE(loop.phase() == DockingPhase::kInsertion);
+  CHECK(loop.perceive(Posed(0.004, 0.002, 0), 0.002, 0.01, 0.1) == GoalUpdate::kUpdated);
+  const Posed moved = loop.loop().goal();
+  CHECK(moved[0] > 0);  // the estimate moved the goal
+  CHECK(moved == docked_pose(loop.dock(), DockDirection::kForward));
+  loop.update(0.2, Posed(-0.09, 0, 0));  // within 0.1 m of the estimate
+  CHECK(loop.perceive(Posed(0.004, -0.004, 0), 0.002, 0.01, 0.3) == GoalUpdate::kUpdated);
+  CHECK(loop.loop().goal() == moved);  // held
+  CHECK_FALSE(loop.dock() == moved);   // the estimate itself goes on
+  CHECK(loop.perceive(Posed(0, 0, 0), 0.002, 0.01, 0.25) == GoalUpdate::kStale);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  CHECK(loop.perceive(Posed(nan, 0, 0), 0.002, 0.01, 0.4) == GoalUpdate::kRejected);
+  CHECK(loop.perceive(Posed(0, 0, 0), 0, 0.01, 0.4) == GoalUpdate::kRejected);
+  CHECK(loop.perceive(Posed(0, 0, 0), 0.002, 0.01, nan) == GoalUpdate::kRejected);
+  loop.reset();
+  CHECK(loop.phase() == DockingPhase::kWaiting);
+  CHECK_FALSE(loop.has_dock());
+  CHECK(loop.perceive(Posed(1, 0, 0), 0.01, 0.01, 0) == GoalUpdate::kRestarted);
+  CHECK(loop.phase() == DockingPhase::kApproach);
+}
+
+TEST_CASE("docking parameters are validated by name", "[docking]") {
+  DockingParamsd d;
+  CHECK_NOTHROW(d.validate());
+  d.approach_distance = 0;
+  CHECK_THROWS_WITH(d.validate(), Catch::Contains("DockingParams::approach_distance"));
+  d = {};
+  d.axis_lateral = -1;
+  CHECK_THROWS_WITH(d.validate(), Catch::Contains("DockingParams::axis_lateral"));
+  d = {};
+  d.axis_heading = std::numeric_limits<double>::quiet_NaN();
+  CHECK_THROWS_WITH(d.validate(), Catch::Contains("DockingParams::axis_heading"));
+  d = {};
+  d.freeze_distance = -0.1;
+  CHECK_THROWS_AS(KinematicDocking({}, {}, d), InvalidParameter);
+  d.freeze_distance = 0;
+  CHECK_NOTHROW(d.validate());
+  d.filter.restart_sigmas = 0;
+  CHECK_THROWS_WITH(d.validate(), Catch::Contains("StaticPoseFilterParams::restart_sigmas"));
+}
+
+TEMPLATE_TEST_CASE("docking from staging starts is straight in and within the dock's tolerance",
+                   "[docking]", PracticalKinematicControllerd, PracticalDynamicControllerd) {
+  // Seeded staging starts 0.5-2 m in front of a dock at (0.3, -0.2, 0.5), within 0.3 m of its
+  // axis and 30 degrees of the docked heading, both directions, the dock seen exactly.
+  using Controller = TestType;
+  using State = typename Controller::State;
+  constexpr bool kDynamic = std::is_same_v<State, DynamicStated>;
+  const Posed dock(0.3, -0.2, 0.5);
+  const double c = std::cos(dock[2]), s = std::sin(dock[2]);
+  std::mt19937_64 gen(99);
+  std::uniform_real_distribution<double> u(0, 1);
+  for (int k = 0; k < 12; ++k) {
+    const bool backward = k % 2 == 1;
+    DockingParamsd d;
+    d.direction = backward ? DockDirection::kBackward : DockDirection::kForward;
+    typename Controller::Params params;
+    if constexpr (kDynamic) {
+      DynamicRobotd robot;
+      robot.model.mass = 20;
+      robot.model.inertia = 0.8;
+      robot.max_force = 20;
+      robot.max_torque = 4;
+      robot.max_speed = 0.25;
+      robot.max_turn_rate = 0.75;
+      robot.control_period = 0.02;
+      params = tune_practical(robot);
+    } else {
+      params = kinematic_params();
+    }
+    DockingLoop<Controller> loop(params, docking_loop_params(), d);
+    const double along = 0.5 + 1.5 * u(gen), side = -0.3 + 0.6 * u(gen);
+    const double heading = dock[2] + (backward ? kPi : 0) + (-30 + 60 * u(gen)) * kDegree;
+    State x0 = State::Zero();
+    x0.template head<3>() =
+        Posed(dock[0] - along * c - side * s, dock[1] - along * s + side * c, heading);
+    SampledSimulationOptionsd options;
+    options.control_period = 0.02;
+    options.physics_dt = 0.002;
+    options.duration = 40;
+    double lateral_at_020 = -1, max_along = -1;
+    bool docked_at_rest = false;
+    const auto measure = [&](double t, const State& x) {
+      if (t == 0) loop.perceive(dock, 0.002, 0.01, t);
+      return x;
+    };
+    const auto observe = [&](const auto& r) {
+      const Posed in_dock = to_goal_frame(Posed(r.state.template head<3>()), dock);
+      max_along = std::max(max_along, in_dock[0]);
+      if (lateral_at_020 < 0 && in_dock[0] >= -0.2) lateral_at_020 = std::abs(in_dock[1]);
+      docked_at_rest = loop.docked();
+    };
+    const auto actuate = [](double, const State&, const auto& command) { return command; };
+    State end;
+    if constexpr (kDynamic) {
+      DynamicModelParamsd m;
+      m.mass = 20;
+      m.inertia = 0.8;
+      end = run_sampled(DynamicModeld(m), loop, x0, options, measure, actuate, observe);
+    } else {
+      end = run_sampled(KinematicModeld{}, loop, x0, options, measure, actuate, observe);
+    }
+    INFO("start " << k << " along " << along << " side " << side);
+    const Posed in_dock = to_goal_frame(Posed(end.template head<3>()), dock);
+    CHECK(max_along <= 0.01);       // never past the dock by more than its 1 cm
+    CHECK(lateral_at_020 <= 0.01);  // on the axis for the last 0.2 m
+    CHECK(docked_at_rest);
+    CHECK(std::abs(in_dock[0]) <= 0.01);
+    CHECK(std::abs(in_dock[1]) <= 0.005);
+    CHECK(std::abs(wrap_angle(in_dock[2] - (backward ? kPi : 0))) <= kDegree);
+  }
+}
