@@ -168,6 +168,20 @@ void bind_controllers(py::module_& m) {
           },
           py::arg("goal"), "Sets the goal pose (x, y, theta) and resets; False if not finite.")
       .def(
+          "update_goal",
+          [](AnyLoop& l, const py::object& goal, const std::optional<double>& stamp) {
+            const Posed pose = vector_arg<3>(goal, "goal");
+            return std::visit(
+                [&](auto& any) {
+                  return stamp ? any.update_goal(pose, *stamp) : any.update_goal(pose);
+                },
+                l.loop);
+          },
+          py::arg("goal"), py::arg("stamp") = py::none(),
+          "Takes a new estimate of the goal during the run without restarting it (unless it "
+          "moved beyond ControlLoopParams.goal_jump_distance / goal_jump_heading); with a stamp "
+          "[s], one older than the last stamped estimate is ignored. Returns a GoalUpdate.")
+      .def(
           "reset", [](AnyLoop& l) { std::visit([](auto& any) { any.reset(); }, l.loop); },
           "Forgets the run (law, switch log, goal reached, safety stop); keeps the goal.")
       .def(

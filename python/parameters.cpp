@@ -35,6 +35,13 @@ void bind_parameters(py::module_& m) {
              "the measurement or time was not finite: command zero")
       .value("SAFETY_STOP", LoopStatus::kSafetyStop,
              "the safety guard tripped: the controller's stop() until reset()");
+  py::enum_<GoalUpdate>(m, "GoalUpdate", "What ControlLoop.update_goal did with an estimate.",
+                        py::arithmetic())
+      .value("UPDATED", GoalUpdate::kUpdated, "taken within the jump bounds: the run goes on")
+      .value("RESTARTED", GoalUpdate::kRestarted,
+             "taken beyond a jump bound: the loop was reset as by set_goal")
+      .value("STALE", GoalUpdate::kStale, "stamped before the last estimate taken: ignored")
+      .value("REJECTED", GoalUpdate::kRejected, "not finite: ignored");
   py::enum_<LimitMode>(m, "LimitMode", "How a pair of inputs is brought within its bounds.")
       .value("CLAMP", LimitMode::kClamp, "each input clamped on its own (actuator saturation)")
       .value("PRESERVE_DIRECTION", LimitMode::kPreserveDirection,
@@ -185,7 +192,9 @@ void bind_parameters(py::module_& m) {
   def_fields(gt, field<GT>("position", &GT::position, "distance to the goal [m], > 0"),
              field<GT>("heading", &GT::heading, "|theta - theta_goal| wrapped [rad], > 0"),
              field<GT>("speed", &GT::speed, "|v| [m/s], > 0 (dynamic state only)"),
-             field<GT>("turn_rate", &GT::turn_rate, "|omega| [rad/s], > 0 (dynamic state only)"));
+             field<GT>("turn_rate", &GT::turn_rate, "|omega| [rad/s], > 0 (dynamic state only)"),
+             field<GT>("lateral", &GT::lateral,
+                       "|y| in the goal's frame [m], > 0; inf (default): no bound of its own"));
   using SG = SafetyGuardd;
   py::class_<SG> sg(m, "SafetyGuard", "Bounds past which a ControlLoop stops the robot.");
   def_fields(sg,
@@ -201,7 +210,11 @@ void bind_parameters(py::module_& m) {
              field<CLP>("settle_updates", &CLP::settle_updates,
                         "the goal counts once the latest measurement and the mean of the last "
                         "settle_updates are within tolerance, 1..64"),
-             field<CLP>("safety", &CLP::safety, "None (off) or the safety guard's bounds"));
+             field<CLP>("safety", &CLP::safety, "None (off) or the safety guard's bounds"),
+             field<CLP>("goal_jump_distance", &CLP::goal_jump_distance,
+                        "an update_goal moving the goal further [m] restarts the loop; inf: never"),
+             field<CLP>("goal_jump_heading", &CLP::goal_jump_heading,
+                        "the same for the goal's heading [rad]; inf: never"));
 
   using SO = SimulationOptionsd;
   py::class_<SO> so(m, "SimulationOptions", "Step and duration of simulate().");

@@ -291,6 +291,12 @@ if(UNICYCLE_CONTROL_BUILD_EXAMPLES AND Python3_FOUND)
       --samples 40)
   set_tests_properties(practical_targets_on_robots_from_the_range PROPERTIES
     PASS_REGULAR_EXPRESSION "all practical targets met")
+  # Docking from staging starts against opennav_docking (tests/check_docking.py).
+  add_test(NAME docking_from_staging_starts
+    COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_docking.py
+      $<TARGET_FILE:dock>)
+  set_tests_properties(docking_from_staging_starts PROPERTIES
+    PASS_REGULAR_EXPRESSION "all docking checks passed")
 endif()
 
 # Every example has --version, and takes --flag=value as well as --flag value (CLI11).

@@ -13,6 +13,7 @@
 
 #include "unicycle_control/control_loop.hpp"
 #include "unicycle_control/differential_drive.hpp"
+#include "unicycle_control/docking_loop.hpp"
 #include "unicycle_control/dynamic_controller.hpp"
 #include "unicycle_control/dynamic_model.hpp"
 #include "unicycle_control/kinematic_controller.hpp"
@@ -20,6 +21,7 @@
 #include "unicycle_control/practical_tuning.hpp"
 #include "unicycle_control/sampled_simulation.hpp"
 #include "unicycle_control/simulation.hpp"
+#include "unicycle_control/static_pose_filter.hpp"
 #include "unicycle_control/sufficient_conditions.hpp"
 #include "unicycle_control/velocity_tracking.hpp"
 
@@ -612,4 +614,73 @@ TEST_CASE("each params struct's own validate checks its nested fields", "[valida
   CHECK_NOTHROW(KinematicControllerParamsd{}.validate());
   CHECK_NOTHROW(DynamicControllerParamsd{}.validate());
   CHECK_NOTHROW(VelocityTrackingParamsd{}.validate());
+}
+
+TEMPLATE_TEST_CASE("bounds that may be infinite reject nan zero and negative values by name",
+                   "[validation]", float, double) {
+  // +inf means "no bound" for these; everything else not > 0 is refused, naming the field.
+  using S = TestType;
+  const auto loop_with = [](auto setter) {
+    return [setter](S v) {
+      ControlLoopParams<S> p;
+      setter(p, v);
+      ControlLoop<KinematicController<S>> l({}, p);
+    };
+  };
+  const std::vector<std::pair<std::string, std::function<void(S)>>> fields = {
+      {"GoalTolerance::lateral",
+       loop_with([](ControlLoopParams<S>& p, S v) { p.tolerance.lateral = v; })},
+      {"ControlLoopParams::goal_jump_distance",
+       loop_with([](ControlLoopParams<S>& p, S v) { p.goal_jump_distance = v; })},
+      {"ControlLoopParams::goal_jump_heading",
+       loop_with([](ControlLoopParams<S>& p, S v) { p.goal_jump_heading = v; })},
+      {"StaticPoseFilterParams::restart_sigmas", [](S v) {
+         StaticPoseFilterParams<S> p;
+         p.restart_sigmas = v;
+         StaticPoseFilter<S> f(p);
+       }}};
+  const S inf = std::numeric_limits<S>::infinity();
+  for (const auto& [name, construct] : fields) {
+    for (const S bad : {std::numeric_limits<S>::quiet_NaN(), -inf, S(0), S(-0.0), S(-2.5)}) {
+      INFO(name << " = " << bad);
+      bool threw = false;
+      try {
+        construct(bad);
+      } catch (const InvalidParameter& e) {
+        threw = true;
+        CHECK(e.field() == name);
+      }
+      CHECK(threw);
+    }
+    CHECK_NOTHROW(construct(inf));
+    CHECK_NOTHROW(construct(std::numeric_limits<S>::denorm_min()));
+  }
+}
+
+TEMPLATE_TEST_CASE("docking parameters reject bad values by name", "[validation]", float, double) {
+  using S = TestType;
+  using Loop = DockingLoop<KinematicController<S>>;
+  const std::vector<std::pair<std::string, std::function<void(DockingParams<S>&, S)>>> fields = {
+      {"DockingParams::approach_distance",
+       [](DockingParams<S>& d, S v) { d.approach_distance = v; }},
+      {"DockingParams::axis_lateral", [](DockingParams<S>& d, S v) { d.axis_lateral = v; }},
+      {"DockingParams::axis_heading", [](DockingParams<S>& d, S v) { d.axis_heading = v; }},
+      {"DockingParams::freeze_distance", [](DockingParams<S>& d, S v) { d.freeze_distance = v; }}};
+  const S inf = std::numeric_limits<S>::infinity();
+  for (const auto& [name, set] : fields) {
+    const bool zero_ok = name == "DockingParams::freeze_distance";
+    for (const S bad : {std::numeric_limits<S>::quiet_NaN(), inf, -inf, S(-2.5)}) {
+      DockingParams<S> d;
+      set(d, bad);
+      INFO(name << " = " << bad);
+      CHECK_THROWS_WITH(Loop({}, {}, d), Catch::Contains(name));
+    }
+    DockingParams<S> d;
+    set(d, S(0));
+    if (zero_ok) {
+      CHECK_NOTHROW(Loop({}, {}, d));
+    } else {
+      CHECK_THROWS_WITH(Loop({}, {}, d), Catch::Contains(name));
+    }
+  }
 }

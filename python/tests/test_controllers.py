@@ -150,3 +150,28 @@ def test_stopping_state_is_the_state_but_where_the_controller_brakes():
     assert rest[1] == pytest.approx(-0.2 + s * math.sin(0.3), abs=1e-12)
     assert rest[2] == pytest.approx(0.3 - 0.01 / p.turn_bandwidth, abs=1e-12)
     assert np.array_equal(rest[3:], moving[3:])
+
+
+def test_update_goal_keeps_the_run_and_reports_jumps_and_stale_estimates():
+    # An estimate equal to the goal is no update: the same commands as a loop without any.
+    goal = (1.0, -0.5, 3.0)
+    plain = uc.ControlLoop(uc.KinematicControllerParams())
+    updated = uc.ControlLoop(uc.KinematicControllerParams())
+    plain.set_goal(goal)
+    updated.set_goal(goal)
+    pose = (0.2, 0.4, -3.0)
+    for k in range(5):
+        a = plain.update(0.01 * k, pose)
+        assert updated.update_goal(goal, 0.01 * k) == uc.GoalUpdate.UPDATED
+        b = updated.update(0.01 * k, pose)
+        assert a.command.tolist() == b.command.tolist()
+    assert updated.update_goal(goal, 0.001) == uc.GoalUpdate.STALE
+    assert updated.update_goal((math.nan, 0.0, 0.0)) == uc.GoalUpdate.REJECTED
+    p = uc.ControlLoopParams()
+    assert math.isinf(p.goal_jump_distance) and math.isinf(p.tolerance.lateral)
+    p.goal_jump_distance = 0.05
+    jumpy = uc.ControlLoop(uc.KinematicControllerParams(), p)
+    jumpy.set_goal((0.0, 0.0, 0.0))
+    assert jumpy.update_goal((0.04, 0.0, 0.0)) == uc.GoalUpdate.UPDATED
+    assert jumpy.update_goal((0.1, 0.0, 0.0)) == uc.GoalUpdate.RESTARTED
+    assert jumpy.goal.tolist() == [0.1, 0.0, 0.0]
