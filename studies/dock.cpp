@@ -311,7 +311,12 @@ DockOutcome run_loop(const Setup& s, Loop& loop, const uc::Posed& start, long in
   const auto observe = [&](const auto& r) {
     const double v = kForce ? r.state[3] : r.applied[0];
     recorder.observe(r.t, uc::Posed(r.state.template head<3>()), v, r.status);
-    if (path != nullptr) path->push_back({r.t, r.state[0], r.state[1], r.state[2]});
+    // the path at 10 Hz, until a second after the controller said docked
+    const long every = std::max(1L, std::lround(s.robot.rate / 10));
+    if (path != nullptr && std::lround(r.t * s.robot.rate) % every == 0 &&
+        !(recorder.o.docked && r.t > recorder.o.declared_time + 1)) {
+      path->push_back({r.t, r.state[0], r.state[1], r.state[2]});
+    }
   };
   State end;
   double v_end = 0, w_end = 0;
@@ -512,7 +517,7 @@ Options parse(int argc, char** argv) {
   app.add_option("--summary", o.summary, "one row per cell (CSV)");
   app.add_option("--csv", o.csv, "one row per run (CSV)");
   app.add_option("--paths", o.paths,
-                 "the paths (t, x, y, theta at every update) of the first runs");
+                 "the paths (t, x, y, theta at 10 Hz, to 1 s after docking) of the first runs");
   app.add_option("--path-runs", path_runs, "runs per cell in --paths")
       ->check(cli::whole_number(0, 1000));
   cli::parse(app, argc, argv);
