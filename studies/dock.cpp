@@ -73,7 +73,8 @@ struct Options {
 };
 
 // The docking robots: the speeds of opennav_docking's controller (0.25 m/s, 0.75 rad/s); the
-// force-driven one a 20 kg base with I = 0.8 kg m^2, |F| <= 20 N, |N| <= 4 N m.
+// force-driven one a 20 kg base with I = 0.8 kg m^2, |F| <= 20 N, |N| <= 4 N m. Any other is
+// k:V:W (|v|, |w|) or d:M:I:F:N:V:W (m, I, |F|, |N|, the speeds kept to).
 studies::Robot robot_named(const std::string& name, double rate) {
   studies::Robot r;
   r.rate = rate;
@@ -85,10 +86,39 @@ studies::Robot robot_named(const std::string& name, double rate) {
     r.inertia = 0.8;
     r.limit_a = 20;
     r.limit_b = 4;
-  } else {
+  } else if (name == "kinematic") {
     r.drive = studies::Drive::kVelocity;
     r.limit_a = 0.25;
     r.limit_b = 0.75;
+  } else {
+    std::vector<double> v;
+    std::size_t begin = 2;
+    const bool kinematic = name.rfind("k:", 0) == 0, dynamic = name.rfind("d:", 0) == 0;
+    while (begin <= name.size() && (kinematic || dynamic)) {
+      const std::size_t colon = name.find(':', begin);
+      v.push_back(cli::parse_number("--robots", name.substr(begin, colon - begin)));
+      if (colon == std::string::npos) break;
+      begin = colon + 1;
+    }
+    const bool positive = std::all_of(v.begin(), v.end(), [](double x) { return x > 0; });
+    if (kinematic && v.size() == 2 && positive) {
+      r.drive = studies::Drive::kVelocity;
+      r.limit_a = r.speed_cap = v[0];
+      r.limit_b = r.turn_cap = v[1];
+    } else if (dynamic && v.size() == 6 && positive) {
+      r.drive = studies::Drive::kForce;
+      r.mass = v[0];
+      r.inertia = v[1];
+      r.limit_a = v[2];
+      r.limit_b = v[3];
+      r.speed_cap = v[4];
+      r.turn_cap = v[5];
+    } else {
+      throw CLI::ValidationError("--robots",
+                                 "expected kinematic, dynamic, k:V:W or "
+                                 "d:M:I:F:N:V:W with values > 0, got '" +
+                                     name + "'");
+    }
   }
   return r;
 }
@@ -491,7 +521,7 @@ Options parse(int argc, char** argv) {
               perceptions = "perfect,10:0.1", controllers = "practical,paper,opennav";
   app.add_option("--robots", robots,
                  "kinematic (|v| <= 0.25 m/s, |w| <= 0.75 rad/s), dynamic "
-                 "(20 kg, 0.8 kg m^2, 20 N, 4 N m, the same speeds)")
+                 "(20 kg, 0.8 kg m^2, 20 N, 4 N m, the same speeds), k:V:W, d:M:I:F:N:V:W")
       ->capture_default_str();
   app.add_option("--directions", directions, "forward, backward")->capture_default_str();
   app.add_option("--perception", perceptions, "comma-separated: perfect | RATE:LATENCY")
@@ -528,8 +558,11 @@ Options parse(int argc, char** argv) {
   o.robots = split(robots);
   o.directions = split(directions);
   o.controllers = split(controllers);
-  for (const auto& r : o.robots)
-    if (r != "kinematic" && r != "dynamic") cli::fail("--robots: unknown robot '" + r + "'");
+  try {
+    for (const auto& r : o.robots) robot_named(r, o.rate);
+  } catch (const CLI::ValidationError& e) {
+    cli::fail(e.what());
+  }
   for (const auto& d : o.directions)
     if (d != "forward" && d != "backward") cli::fail("--directions: unknown '" + d + "'");
   for (const auto& c : o.controllers)
