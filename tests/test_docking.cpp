@@ -64,8 +64,10 @@ TEST_CASE("docking waits for the dock then goes to the approach pose on its axis
     CHECK(idle.command.isZero());
     CHECK_FALSE(loop.has_dock());
     const double psi = 0.4;
-    CHECK(loop.perceive(Posed(1, 1, psi), 0.01, 0.01, 0) == GoalUpdate::kRestarted);
+    CHECK(loop.perceive(Posed(1, 1, psi), 0.01, 0.02, 0) == GoalUpdate::kRestarted);
     CHECK(loop.phase() == DockingPhase::kApproach);
+    CHECK(loop.filter().position_sigma() == Approx(0.01).epsilon(1e-15));  // each σ its own
+    CHECK(loop.filter().heading_sigma() == Approx(0.02).epsilon(1e-15));
     // 0.6 m in front of the dock along its axis, at the docked heading
     const Posed goal = loop.loop().goal();
     CHECK(goal[0] == Approx(1 - 0.6 * std::cos(psi)).margin(1e-15));
@@ -77,8 +79,46 @@ TEST_CASE("docking waits for the dock then goes to the approach pose on its axis
                         1 - 1.2 * std::sin(psi) - 0.003 * std::cos(psi), heading + 0.5 * kDegree);
     loop.update(0.02, on_axis);
     CHECK(loop.phase() == DockingPhase::kInsertion);
-    CHECK(loop.loop().goal() == docked_pose(Posed(1, 1, psi), direction));
+    // the second leg's goal: the lead point on the axis, starting at the robot's distance
+    CHECK(loop.lead() == Approx(1.2).margin(1e-12));
+    const Posed docked = docked_pose(Posed(1, 1, psi), direction);
+    const Posed lead = loop.loop().goal();
+    CHECK(lead[0] == Approx(1 - 1.2 * std::cos(psi)).margin(1e-12));
+    CHECK(lead[1] == Approx(1 - 1.2 * std::sin(psi)).margin(1e-12));
+    CHECK(lead[2] == docked[2]);
   }
+}
+
+TEST_CASE("the second leg's lead point comes in at the insertion rate then the contact speed",
+          "[docking]") {
+  DockingParamsd d;
+  d.contact_speed = 0.05;
+  d.insertion_rate = 2;
+  KinematicDocking loop(kinematic_params(), docking_loop_params(), d);
+  loop.perceive(Posed(0, 0, 0), 0.01, 0.01, 0);
+  loop.update(0, Posed(-0.5, 0, 0));
+  REQUIRE(loop.lead() == Approx(0.5).margin(1e-15));
+  loop.update(0.02, Posed(-0.5, 0, 0));
+  CHECK(loop.lead() == Approx(0.5 - 2 * 0.5 * 0.02).margin(1e-15));  // rate * distance
+  double t = 0.02;
+  while (loop.lead() > 0.02) {
+    t += 0.02;
+    loop.update(t, Posed(-0.5, 0, 0));
+  }
+  const double before = loop.lead();  // below contact_speed / rate = 2.5 cm: the floor
+  loop.update(t + 0.02, Posed(-0.5, 0, 0));
+  CHECK(loop.lead() == Approx(before - 0.05 * 0.02).margin(1e-15));
+  // a robot at the lead point before it is in is not docked, and the loop starts again
+  const Posed at_lead(-loop.lead(), 0, 0);
+  loop.update(t + 0.04, at_lead);
+  CHECK_FALSE(loop.docked());
+  // with no contact speed of its own the goal is the docked pose from the start of the leg
+  d.contact_speed = std::numeric_limits<double>::infinity();
+  KinematicDocking direct(kinematic_params(), docking_loop_params(), d);
+  direct.perceive(Posed(0, 0, 0), 0.01, 0.01, 0);
+  direct.update(0, Posed(-0.5, 0, 0));
+  CHECK(direct.lead() == 0);
+  CHECK(direct.loop().goal() == Posed(0, 0, 0));
 }
 
 TEST_CASE("docking stays on the first leg off the axis or past the dock", "[docking]") {
@@ -95,6 +135,7 @@ TEST_CASE("docking stays on the first leg off the axis or past the dock", "[dock
 TEST_CASE("docking takes goal updates until the last stretch then holds the goal", "[docking]") {
   DockingParamsd d;
   d.freeze_distance = 0.1;
+  d.contact_speed = std::numeric_limits<double>::infinity();  // the goal: the docked pose
   KinematicDocking loop(kinematic_params(), docking_loop_params(), d);
   loop.perceive(Posed(0, 0, 0), 0.01, 0.01, 0);
   loop.update(0, Posed(-0.5, 0, 0));

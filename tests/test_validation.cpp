@@ -634,6 +634,12 @@ TEMPLATE_TEST_CASE("bounds that may be infinite reject nan zero and negative val
        loop_with([](ControlLoopParams<S>& p, S v) { p.goal_jump_distance = v; })},
       {"ControlLoopParams::goal_jump_heading",
        loop_with([](ControlLoopParams<S>& p, S v) { p.goal_jump_heading = v; })},
+      {"DockingParams::contact_speed",
+       [](S v) {
+         DockingParams<S> d;
+         d.contact_speed = v;
+         DockingLoop<KinematicController<S>> l({}, {}, d);
+       }},
       {"StaticPoseFilterParams::restart_sigmas", [](S v) {
          StaticPoseFilterParams<S> p;
          p.restart_sigmas = v;
@@ -665,7 +671,8 @@ TEMPLATE_TEST_CASE("docking parameters reject bad values by name", "[validation]
        [](DockingParams<S>& d, S v) { d.approach_distance = v; }},
       {"DockingParams::axis_lateral", [](DockingParams<S>& d, S v) { d.axis_lateral = v; }},
       {"DockingParams::axis_heading", [](DockingParams<S>& d, S v) { d.axis_heading = v; }},
-      {"DockingParams::freeze_distance", [](DockingParams<S>& d, S v) { d.freeze_distance = v; }}};
+      {"DockingParams::freeze_distance", [](DockingParams<S>& d, S v) { d.freeze_distance = v; }},
+      {"DockingParams::insertion_rate", [](DockingParams<S>& d, S v) { d.insertion_rate = v; }}};
   const S inf = std::numeric_limits<S>::infinity();
   for (const auto& [name, set] : fields) {
     const bool zero_ok = name == "DockingParams::freeze_distance";

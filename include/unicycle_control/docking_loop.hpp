@@ -12,6 +12,7 @@
 #include "unicycle_control/detail/aliases.hpp"
 
 #include <cmath>
+#include <limits>
 #include <optional>
 
 #include "unicycle_control/control_loop.hpp"
@@ -54,12 +55,21 @@ struct DockingParams {
   /// >= 0, the goal takes no more updates: a dock that seems to move sideways there could only
   /// be reached by a manoeuvre through it (the estimate is then within a few of its σ anyway).
   Scalar freeze_distance = Scalar(0.1);
+  /// The speed at which the second leg's goal comes in to the dock [m/s], > 0 (+∞: the goal is
+  /// the docked pose from the start of the leg). The goal is a lead point on the axis that starts
+  /// at the robot and moves in at max(contact_speed, insertion_rate · its distance): a robot
+  /// that would approach faster follows it, and meets the dock at about this speed.
+  Scalar contact_speed = Scalar(0.05);
+  /// The lead point's rate of approach, its speed over its distance from the dock [1/s], > 0.
+  Scalar insertion_rate = Scalar(2);
 
   /// @throws InvalidParameter naming the first invalid field.
   void validate() const {
     filter.validate();
     detail::require_positive("DockingParams::approach_distance", approach_distance);
     detail::require_non_negative("DockingParams::freeze_distance", freeze_distance);
+    detail::require_positive_bound("DockingParams::contact_speed", contact_speed);
+    detail::require_positive("DockingParams::insertion_rate", insertion_rate);
     detail::require_positive("DockingParams::axis_lateral", axis_lateral);
     detail::require_positive("DockingParams::axis_heading", axis_heading);
   }
@@ -119,17 +129,12 @@ class DockingLoop {
     if (result == StaticPoseFilter<Scalar>::Result::kRejected) return GoalUpdate::kRejected;
     stamp_ = stamp;
     if (result == StaticPoseFilter<Scalar>::Result::kStarted) {
-      phase_ = DockingPhase::kApproach;
-      frozen_ = false;
-      loop_.set_goal(leg_goal());
+      restart();
       return GoalUpdate::kRestarted;
     }
     if (frozen_) return GoalUpdate::kUpdated;  // taken by the filter, not by the goal
     const GoalUpdate update = loop_.update_goal(leg_goal(), stamp);
-    if (update == GoalUpdate::kRestarted) {
-      phase_ = DockingPhase::kApproach;
-      loop_.set_goal(leg_goal());
-    }
+    if (update == GoalUpdate::kRestarted) restart();
     return update;
   }
 
@@ -139,12 +144,33 @@ class DockingLoop {
     if (phase_ == DockingPhase::kWaiting) {
       return {Input::Zero(), Law::kSingularity, LoopStatus::kRunning};
     }
+    using std::max;
     if (phase_ == DockingPhase::kApproach && (on_axis(measured) || loop_.goal_reached())) {
       phase_ = DockingPhase::kInsertion;
+      // the lead point starts at the robot (at the dock with no contact speed of its own)
+      lead_ = docking_.contact_speed < std::numeric_limits<Scalar>::infinity()
+                  ? max(Scalar(0), along_distance(measured))
+                  : Scalar(0);
+      last_t_ = t;
       loop_.set_goal(leg_goal());
     }
-    if (phase_ == DockingPhase::kInsertion && !frozen_) {
-      frozen_ = along_distance(measured) <= docking_.freeze_distance;
+    if (phase_ == DockingPhase::kInsertion) {
+      if (!frozen_ && along_distance(measured) <= docking_.freeze_distance) {
+        frozen_ = true;
+        held_ = filter_.estimate();
+      }
+      if (lead_ > Scalar(0)) {
+        const Scalar dt = max(Scalar(0), Scalar(t - last_t_));
+        const Scalar speed = max(docking_.contact_speed, Scalar(docking_.insertion_rate * lead_));
+        lead_ = max(Scalar(0), Scalar(lead_ - speed * dt));
+        // A loop that reached the lead point before it is in would stop short: start it again.
+        if (loop_.goal_reached()) {
+          loop_.set_goal(leg_goal());
+        } else {
+          loop_.update_goal(leg_goal());
+        }
+      }
+      last_t_ = t;
     }
     return loop_.update(t, measured);
   }
@@ -155,6 +181,7 @@ class DockingLoop {
     loop_.reset();
     phase_ = DockingPhase::kWaiting;
     frozen_ = false;
+    lead_ = Scalar(0);
   }
 
   /// @brief The leg the loop is on.
@@ -169,22 +196,33 @@ class DockingLoop {
   const Loop& loop() const noexcept { return loop_; }
   /// @brief Whether the loop has reached the docked pose of the estimate.
   bool docked() const noexcept {
-    return phase_ == DockingPhase::kInsertion && loop_.goal_reached();
+    return phase_ == DockingPhase::kInsertion && !(lead_ > Scalar(0)) && loop_.goal_reached();
   }
+  /// @brief The second leg's lead point: its distance in front of the docked pose [m] (0 on
+  /// the first leg and once it is in).
+  const Scalar& lead() const noexcept { return lead_; }
   /// @brief The docking parameters, as validated by the constructor.
   const DockingParams<Scalar>& docking() const noexcept { return docking_; }
 
  private:
-  // The docked pose of the estimate, or the approach pose approach_distance in front of it.
+  // A new estimate of the dock far from the last (or the first): the first leg again.
+  void restart() noexcept {
+    phase_ = DockingPhase::kApproach;
+    frozen_ = false;
+    lead_ = Scalar(0);
+    loop_.set_goal(leg_goal());
+  }
+  // The approach pose approach_distance in front of the docked pose of the estimate, or the
+  // lead point lead_ in front of it (the estimate held once frozen).
   Pose<Scalar> leg_goal() const noexcept {
     using std::cos;
     using std::sin;
-    Pose<Scalar> goal = docked_pose(filter_.estimate(), docking_.direction);
-    if (phase_ == DockingPhase::kApproach) {
-      const Scalar psi = filter_.estimate()[state_index::kTheta];
-      goal[state_index::kX] -= docking_.approach_distance * cos(psi);
-      goal[state_index::kY] -= docking_.approach_distance * sin(psi);
-    }
+    const Pose<Scalar>& dock = frozen_ ? held_ : filter_.estimate();
+    Pose<Scalar> goal = docked_pose(dock, docking_.direction);
+    const Scalar ahead = phase_ == DockingPhase::kApproach ? docking_.approach_distance : lead_;
+    const Scalar psi = dock[state_index::kTheta];
+    goal[state_index::kX] -= ahead * cos(psi);
+    goal[state_index::kY] -= ahead * sin(psi);
     return goal;
   }
   // The robot's distance in front of the dock along its axis [m] (negative past it).
@@ -209,7 +247,10 @@ class DockingLoop {
   DockingParams<Scalar> docking_;
   StaticPoseFilter<Scalar> filter_;
   DockingPhase phase_ = DockingPhase::kWaiting;
-  bool frozen_ = false;  // the goal takes no more updates (freeze_distance)
+  bool frozen_ = false;                       // the goal takes no more updates (freeze_distance)
+  Pose<Scalar> held_ = Pose<Scalar>::Zero();  // the estimate when frozen
+  Scalar lead_ = Scalar(0);    // the lead point's distance in front of the docked pose [m]
+  Scalar last_t_ = Scalar(0);  // the last update's time [s]
   Scalar stamp_ = Scalar(0);
 };
 
