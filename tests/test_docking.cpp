@@ -108,10 +108,17 @@ TEST_CASE("the second leg's lead point comes in at the insertion rate then the c
   const double before = loop.lead();  // below contact_speed / rate = 2.5 cm: the floor
   loop.update(t + 0.02, Posed(-0.5, 0, 0));
   CHECK(loop.lead() == Approx(before - 0.05 * 0.02).margin(1e-15));
-  // a robot at the lead point before it is in is not docked, and the loop starts again
-  const Posed at_lead(-loop.lead(), 0, 0);
-  loop.update(t + 0.04, at_lead);
-  CHECK_FALSE(loop.docked());
+  // a robot that keeps up with the lead point before it is in is not docked: its loop reaches
+  // the lead point (goal reached) and is started again
+  bool reached_lead = false;
+  for (int k = 0; k < 6 && loop.lead() > 0; ++k) {
+    t += 0.02;
+    loop.update(t, Posed(-loop.lead(), 0, 0));
+    reached_lead = reached_lead || loop.loop().goal_reached();
+    CHECK_FALSE(loop.docked());
+  }
+  CHECK(reached_lead);
+  CHECK(loop.lead() > 0);
   // with no contact speed of its own the goal is the docked pose from the start of the leg
   d.contact_speed = std::numeric_limits<double>::infinity();
   KinematicDocking direct(kinematic_params(), docking_loop_params(), d);
