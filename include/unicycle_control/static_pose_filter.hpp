@@ -111,8 +111,11 @@ class StaticPoseFilter {
   const StaticPoseFilterParams<Scalar>& params() const noexcept { return params_; }
 
  private:
+  // finite, > 0, and σ² neither 0 nor so small that its inverse overflows (no division by 0)
   static bool valid_sigma(const Scalar& s) noexcept {
-    return detail::is_finite(s) && s > Scalar(0) && detail::is_finite(Scalar(1) / (s * s));
+    if (!detail::is_finite(s) || !(s > Scalar(0))) return false;
+    const Scalar variance = s * s;
+    return variance > Scalar(0) && detail::is_finite(Scalar(1) / variance);
   }
   static Scalar sigma(const Scalar& weight) noexcept {
     using std::sqrt;
