@@ -318,3 +318,19 @@ TEST_CASE("practical loop holds the goal under 1 cm and 1 degree noise at 20 Hz"
     }
   }
 }
+
+TEST_CASE("a safety monitor checked before any start counts from the goal with heading 0",
+          "[parts]") {
+  // Before start() the run's start is the goal itself: scale max(0, 1 m) = 1 m, heading 0.
+  SafetyGuardd guard;
+  guard.max_distance_ratio = 2;
+  guard.max_heading_change = 1;
+  SafetyMonitord near(guard);
+  CHECK_FALSE(near.check(1.99, 0, 0.99));  // within 2 x 1 m and 1 rad of heading 0
+  SafetyMonitord far(guard);
+  CHECK(far.check(2.01, 0, 0));  // beyond 2 x 1 m
+  SafetyMonitord turned(guard);
+  CHECK(turned.check(0, 0, 1.01));  // more than 1 rad from heading 0
+  SafetyMonitord back(guard);
+  CHECK(back.check(0, 0, -1.01));
+}
