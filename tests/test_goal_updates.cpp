@@ -327,6 +327,26 @@ TEST_CASE("static pose filter restarts on a jump and ignores bad measurements", 
   CHECK_NOTHROW(StaticPoseFilterd(params));
 }
 
+TEST_CASE("static pose filter restarts exactly beyond restart_sigmas of the difference's sigma",
+          "[pose-filter]") {
+  // After one measurement of sigma 0.01 the estimate's sigma is 0.01, so the difference with
+  // another of sigma 0.01 has sigma sqrt(2) 0.01: the gate at 4 sigma is 0.05657 in x, y, theta.
+  StaticPoseFilterParamsd params;
+  params.restart_sigmas = 4;
+  const double gate = 4 * std::sqrt(2.0) * 0.01;
+  for (int channel = 0; channel < 3; ++channel) {
+    for (const double factor : {0.99, 1.01}) {
+      StaticPoseFilterd filter(params);
+      filter.update(Posed(0, 0, 0), 0.01, 0.01);
+      Posed m(0, 0, 0);
+      m[channel] = factor * gate;
+      INFO("channel " << channel << " at " << factor << " of the gate");
+      CHECK(filter.update(m, 0.01, 0.01) == (factor < 1 ? StaticPoseFilterd::Result::kFused
+                                                        : StaticPoseFilterd::Result::kRestarted));
+    }
+  }
+}
+
 TEST_CASE("static pose filter's error has the sigma it reports and beats the last measurement",
           "[pose-filter]") {
   // A dock seen from 2 m down to 0.05 m, sigma 2 mm + 1 % of the distance, 0.5 + 0.5 deg per m.
