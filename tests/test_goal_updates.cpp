@@ -269,6 +269,7 @@ TEST_CASE("static pose filter is the inverse-variance mean", "[pose-filter]") {
   StaticPoseFilterd filter;
   CHECK_FALSE(filter.has_estimate());
   CHECK(std::isinf(filter.position_sigma()));
+  CHECK(std::isinf(filter.heading_sigma()));
   const std::vector<Posed> m = {Posed(1.00, 2.00, 0.10), Posed(1.03, 1.98, 0.14),
                                 Posed(0.99, 2.01, 0.09), Posed(1.01, 2.00, 0.11)};
   const std::vector<double> sp = {0.02, 0.01, 0.005, 0.004}, sh = {0.03, 0.02, 0.02, 0.01};
@@ -344,6 +345,20 @@ TEST_CASE("static pose filter restarts exactly beyond restart_sigmas of the diff
       CHECK(filter.update(m, 0.01, 0.01) == (factor < 1 ? StaticPoseFilterd::Result::kFused
                                                         : StaticPoseFilterd::Result::kRestarted));
     }
+  }
+}
+
+TEST_CASE("static pose filter fuses a measurement exactly at the gate", "[pose-filter]") {
+  // Exact in binary: sigma 1 then 0.75 in position (difference sigma 1.25, gate 5 at 4 sigma),
+  // 0.25 then 0.1875 in heading (difference sigma 0.3125, gate 1.25).
+  StaticPoseFilterParamsd params;
+  params.restart_sigmas = 4;
+  for (const Posed& at_gate : {Posed(5, 0, 0), Posed(0, 5, 0), Posed(0, 0, 1.25),
+                               Posed(-5, 0, 0), Posed(0, -5, 0), Posed(0, 0, -1.25)}) {
+    StaticPoseFilterd filter(params);
+    filter.update(Posed(0, 0, 0), 1.0, 0.25);
+    INFO(at_gate.transpose());
+    CHECK(filter.update(at_gate, 0.75, 0.1875) == StaticPoseFilterd::Result::kFused);
   }
 }
 
