@@ -100,12 +100,12 @@ enum class DockingPhase {
 template <typename Controller>
 class DockingLoop {
  public:
-  using Loop = ControlLoop<Controller>;
-  using State = typename Loop::State;
-  using Input = typename Loop::Input;
-  using Scalar = typename Loop::Scalar;
-  using Output = typename Loop::Output;
-  using Limits = typename Loop::Limits;
+  using Loop = ControlLoop<Controller>;  ///< the control loop it drives
+  using State = typename Loop::State;    ///< the controller's: a pose or the dynamic state
+  using Input = typename Loop::Input;    ///< the controller's: (v, ω) or (F, N)
+  using Scalar = typename Loop::Scalar;  ///< float or double
+  using Output = typename Loop::Output;  ///< the result of one update()
+  using Limits = typename Loop::Limits;  ///< the input bounds the loop may apply
 
   /// @throws InvalidParameter if any parameter is invalid.
   explicit DockingLoop(const typename Controller::Params& controller = {},
