@@ -257,34 +257,9 @@ class DockRecorder {
   DockOutcome o;
 };
 
-// opennav_docking on the force-driven robot: its (v, w) kept to the robot's speeds and tracked
-// with Table 1's velocity feedback, as `compare` tracks every kinematic baseline.
-class TrackedOpennav {
- public:
-  using State = uc::DynamicStated;
-  using Input = uc::Wrenchd;
-  using Output = baselines::LoopOutput<Input>;
-  TrackedOpennav(const baselines::OpennavDockingLoop& loop, const studies::Robot& robot)
-      : loop_(loop) {
-    limits_.max_speed = robot.speed_cap;
-    limits_.max_turn_rate = robot.turn_cap;
-    limits_.mode = uc::LimitMode::kPreserveDirection;
-    gains_.force_gain = uc::table1::kVelocityFeedbackGain;
-    gains_.torque_gain = uc::table1::kVelocityFeedbackGain;
-  }
-  void perceive(const uc::Posed& dock, double stamp) { loop_.perceive(dock, stamp); }
-  Output update(double t, const State& measured) {
-    const auto out = loop_.update(t, uc::Posed(measured.head<3>()));
-    return {uc::track_velocity(measured, uc::limit(out.command, limits_), gains_), out.law,
-            out.status};
-  }
-  const baselines::OpennavDockingLoop& inner() const { return loop_; }
-
- private:
-  baselines::OpennavDockingLoop loop_;
-  uc::VelocityLimitsd limits_;
-  uc::VelocityFeedbackGainsd gains_;
-};
+// opennav_docking on the force-driven robot: its (v, w) tracked by studies::TrackedLoop, as
+// `compare` tracks every kinematic baseline.
+using TrackedOpennav = studies::TrackedLoop<baselines::OpennavDockingLoop>;
 
 struct Setup {
   const Options* options;
@@ -312,7 +287,9 @@ DockOutcome run_loop(const Setup& s, Loop& loop, const uc::Posed& start, long in
   DockRecorder recorder;
   const auto measure = [&](double t, const State& state) {
     camera.step(t, uc::Posed(state.template head<3>()), [&](const Camera::Detection& d) {
-      if constexpr (kOpennav) {
+      if constexpr (std::is_same_v<Loop, TrackedOpennav>) {
+        loop.inner().perceive(d.dock, d.stamp);
+      } else if constexpr (kOpennav) {
         loop.perceive(d.dock, d.stamp);
       } else {
         if (loop.perceive(d.dock, d.sigma_p, d.sigma_h, d.stamp) == uc::GoalUpdate::kRestarted &&
@@ -401,24 +378,12 @@ DockOutcome run_one(const Setup& s, long index, std::vector<std::array<double, 4
   const uc::DockingParamsd docking = docking_params(*s.options, s.backward);
   if (s.controller == "practical") {
     if (force) {
-      uc::DynamicRobotd robot;
-      robot.model.mass = s.robot.mass;
-      robot.model.inertia = s.robot.inertia;
-      robot.max_force = s.robot.limit_a;
-      robot.max_torque = s.robot.limit_b;
-      robot.max_speed = s.robot.speed_cap;
-      robot.max_turn_rate = s.robot.turn_cap;
-      robot.control_period = 1 / s.robot.rate;
-      uc::DockingLoop<uc::PracticalDynamicControllerd> loop(uc::tune_practical(robot), loop_params,
-                                                            docking);
+      uc::DockingLoop<uc::PracticalDynamicControllerd> loop(studies::tuned_dynamic(s.robot),
+                                                            loop_params, docking);
       return run_loop(s, loop, start, index, path);
     }
-    uc::KinematicRobotd robot;
-    robot.max_speed = s.robot.limit_a;
-    robot.max_turn_rate = s.robot.limit_b;
-    robot.control_period = 1 / s.robot.rate;
-    uc::DockingLoop<uc::PracticalKinematicControllerd> loop(uc::tune_practical(robot), loop_params,
-                                                            docking);
+    uc::DockingLoop<uc::PracticalKinematicControllerd> loop(studies::tuned_kinematic(s.robot),
+                                                            loop_params, docking);
     return run_loop(s, loop, start, index, path);
   }
   if (s.controller == "paper") {

@@ -353,8 +353,8 @@ TEST_CASE("static pose filter fuses a measurement exactly at the gate", "[pose-f
   // 0.25 then 0.1875 in heading (difference sigma 0.3125, gate 1.25).
   StaticPoseFilterParamsd params;
   params.restart_sigmas = 4;
-  for (const Posed& at_gate : {Posed(5, 0, 0), Posed(0, 5, 0), Posed(0, 0, 1.25),
-                               Posed(-5, 0, 0), Posed(0, -5, 0), Posed(0, 0, -1.25)}) {
+  for (const Posed& at_gate : {Posed(5, 0, 0), Posed(0, 5, 0), Posed(0, 0, 1.25), Posed(-5, 0, 0),
+                               Posed(0, -5, 0), Posed(0, 0, -1.25)}) {
     StaticPoseFilterd filter(params);
     filter.update(Posed(0, 0, 0), 1.0, 0.25);
     INFO(at_gate.transpose());

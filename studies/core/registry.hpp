@@ -44,6 +44,9 @@ class TrackedLoop {
     return {uc::track_velocity(measured, uc::limit(out.command, limits_), gains_), out.law,
             out.status};
   }
+  /// The kinematic loop it tracks (a docking baseline takes its perception there).
+  KinematicLoop& inner() { return loop_; }
+  const KinematicLoop& inner() const { return loop_; }
 
  private:
   KinematicLoop loop_;
@@ -53,18 +56,20 @@ class TrackedLoop {
 
 // The loops, built for a robot (goal at the origin).
 
-inline uc::ControlLoop<uc::PracticalKinematicControllerd> practical_kinematic(const Robot& r) {
+/// The practical mode's parameters tuned for a velocity-driven robot.
+inline uc::PracticalKinematicParamsd tuned_kinematic(const Robot& r) {
   uc::KinematicRobotd robot;
   robot.max_speed = r.limit_a;
   robot.max_turn_rate = r.limit_b;
   robot.control_period = 1.0 / r.rate;
   robot.position_noise = r.position_noise;  // the tuner raises the noise floor with it
-  return uc::ControlLoop<uc::PracticalKinematicControllerd>(uc::tune_practical(robot),
-                                                            uc::practical_loop_params<double>());
+  return uc::tune_practical(robot);
 }
 
-inline uc::ControlLoop<uc::PracticalDynamicControllerd> practical_dynamic(const Robot& r) {
-  uc::DynamicRobotd robot;  // tuned for the robot; the factors are the estimate's error
+/// The practical mode's parameters tuned for a force-driven robot, its m and I then scaled by
+/// the robot's model-error factors (the estimate's error).
+inline uc::PracticalDynamicParamsd tuned_dynamic(const Robot& r) {
+  uc::DynamicRobotd robot;
   robot.model.mass = r.mass;
   robot.model.inertia = r.inertia;
   robot.max_force = r.limit_a;
@@ -76,7 +81,16 @@ inline uc::ControlLoop<uc::PracticalDynamicControllerd> practical_dynamic(const 
   uc::PracticalDynamicParamsd params = uc::tune_practical(robot);
   params.model.mass *= r.mass_factor;
   params.model.inertia *= r.inertia_factor;
-  return uc::ControlLoop<uc::PracticalDynamicControllerd>(params,
+  return params;
+}
+
+inline uc::ControlLoop<uc::PracticalKinematicControllerd> practical_kinematic(const Robot& r) {
+  return uc::ControlLoop<uc::PracticalKinematicControllerd>(tuned_kinematic(r),
+                                                            uc::practical_loop_params<double>());
+}
+
+inline uc::ControlLoop<uc::PracticalDynamicControllerd> practical_dynamic(const Robot& r) {
+  return uc::ControlLoop<uc::PracticalDynamicControllerd>(tuned_dynamic(r),
                                                           uc::practical_loop_params<double>());
 }
 
