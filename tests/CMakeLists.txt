@@ -29,6 +29,7 @@ add_executable(unicycle_control_tests
   test_loop_parts.cpp
   test_goal_updates.cpp
   test_docking.cpp
+  test_identification.cpp
   test_autodiff.cpp)
 target_link_libraries(unicycle_control_tests PRIVATE
   unicycle_control::unicycle_control unicycle_control_catch_main unicycle_control_dev_options)
@@ -63,6 +64,14 @@ if(TARGET unicycle_control_studies_core)
   target_link_libraries(unicycle_control_studies_tests PRIVATE unicycle_control_studies_core
     unicycle_control_catch_main unicycle_control_dev_options)
   catch_discover_tests(unicycle_control_studies_tests EXTRA_ARGS --warn NoTests)
+endif()
+
+# The studies' MuJoCo plant (studies/mujoco), where libmujoco-dev is installed.
+if(TARGET unicycle_control_studies_mujoco)
+  add_executable(unicycle_control_mujoco_tests test_mujoco_plant.cpp)
+  target_link_libraries(unicycle_control_mujoco_tests PRIVATE unicycle_control_studies_mujoco
+    unicycle_control_catch_main unicycle_control_dev_options)
+  catch_discover_tests(unicycle_control_mujoco_tests EXTRA_ARGS --warn NoTests)
 endif()
 
 # Counting malloc needs a binary of its own (it replaces malloc) and no sanitizer, which
@@ -297,6 +306,14 @@ if(UNICYCLE_CONTROL_BUILD_EXAMPLES AND Python3_FOUND)
       $<TARGET_FILE:dock>)
   set_tests_properties(docking_from_staging_starts PROPERTIES
     PASS_REGULAR_EXPRESSION "all docking checks passed")
+  # The comparison on the MuJoCo robot (tests/check_mujoco_compare.py).
+  if(TARGET unicycle_control_studies_mujoco)
+    add_test(NAME compare_on_mujoco
+      COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_mujoco_compare.py
+        $<TARGET_FILE:compare>)
+    set_tests_properties(compare_on_mujoco PROPERTIES
+      PASS_REGULAR_EXPRESSION "all mujoco compare checks passed")
+  endif()
 endif()
 
 # Every example has --version, and takes --flag=value as well as --flag value (CLI11).

@@ -15,6 +15,7 @@
 #include "unicycle_control/goal_latch.hpp"
 #include "unicycle_control/heading_trig.hpp"
 #include "unicycle_control/heading_unwrapper.hpp"
+#include "unicycle_control/identification.hpp"
 #include "unicycle_control/input_limits.hpp"
 #include "unicycle_control/kinematic_controller.hpp"
 #include "unicycle_control/kinematic_laws.hpp"

@@ -1,0 +1,208 @@
+// identify_dynamics: m, I and the linear drags recovered from a plant whose response is known in
+// closed form (m v̇ = F − d v with F held over each interval: v relaxes exponentially to F / d),
+// with equal and with jittered sample intervals, with measurement noise (the residual then the
+// noise's √2 σ), zero drag; records that cannot be fitted refused with the field named.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <random>
+#include <string>
+
+#include "unicycle_control/error.hpp"
+#include "unicycle_control/identification.hpp"
+#include "unicycle_control/practical_tuning.hpp"
+
+using namespace unicycle_control;
+
+namespace {
+
+// The plant's true values, all different from each other.
+struct Plant {
+  double mass = 14.0, linear_drag = 0.6, inertia = 0.79, angular_drag = 0.3;
+};
+
+// One channel's exact step: inertia · ẋ = u − drag · x over dt with u held.
+double exact_step(double x, double u, double inertia, double drag, double dt) {
+  if (drag == 0) return x + u * dt / inertia;
+  const double rest = u / drag;
+  return rest + (x - rest) * std::exp(-drag / inertia * dt);
+}
+
+struct RecordOptions {
+  int samples = 3000;
+  double period = 0.01;
+  double jitter = 0;       // each interval period · (1 ± jitter), uniform
+  double speed_noise = 0;  // σ of v [m/s]
+  double turn_noise = 0;   // σ of ω [rad/s]
+  unsigned seed = 11;
+};
+
+// Piecewise-constant commands (a new random level every 0.4 s, |F| ≤ 20 N, |N| ≤ 4 N m) on the
+// exact plant, the speeds measured with Gaussian noise.
+ExcitationRecordd record(const Plant& plant, const RecordOptions& o) {
+  std::mt19937 gen(o.seed);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  std::normal_distribution<double> normal(0, 1);
+  ExcitationRecordd r;
+  r.time.resize(o.samples);
+  r.force.resize(o.samples);
+  r.torque.resize(o.samples);
+  r.speed.resize(o.samples);
+  r.turn_rate.resize(o.samples);
+  double t = 0, v = 0, w = 0, force = 0, torque = 0, next_level = 0;
+  for (int k = 0; k < o.samples; ++k) {
+    if (t >= next_level) {
+      force = 20 * unit(gen);
+      torque = 4 * unit(gen);
+      next_level += 0.4;
+    }
+    r.time[k] = t;
+    r.force[k] = force;
+    r.torque[k] = torque;
+    r.speed[k] = v + o.speed_noise * normal(gen);
+    r.turn_rate[k] = w + o.turn_noise * normal(gen);
+    const double dt = o.period * (1 + o.jitter * unit(gen));
+    v = exact_step(v, force, plant.mass, plant.linear_drag, dt);
+    w = exact_step(w, torque, plant.inertia, plant.angular_drag, dt);
+    t += dt;
+  }
+  return r;
+}
+
+void require_recovers(const DynamicsFitd& fit, const Plant& plant, double rel, double drag_abs) {
+  CHECK(fit.linear.inertia == Approx(plant.mass).epsilon(rel).margin(0));
+  CHECK(fit.angular.inertia == Approx(plant.inertia).epsilon(rel).margin(0));
+  CHECK(fit.linear.drag == Approx(plant.linear_drag).epsilon(0).margin(drag_abs));
+  CHECK(fit.angular.drag == Approx(plant.angular_drag).epsilon(0).margin(drag_abs));
+}
+
+std::string field_of(const ExcitationRecordd& r) {
+  try {
+    identify_dynamics(r);
+  } catch (const InvalidParameter& e) {
+    return e.field();
+  }
+  return "(accepted)";
+}
+
+}  // namespace
+
+TEST_CASE("identify dynamics recovers m I and the drags from an exact plant") {
+  const Plant plant;
+  const DynamicsFitd fit = identify_dynamics(record(plant, {}));
+  // The trapezoid's error is O((d/m dt)^2) relative: far below these bounds.
+  require_recovers(fit, plant, 1e-5, 1e-5);
+  CHECK(fit.linear.residual < 1e-6);
+  CHECK(fit.angular.residual < 1e-6);
+  CHECK(fit.model().mass == fit.linear.inertia);
+  CHECK(fit.model().inertia == fit.angular.inertia);
+}
+
+TEST_CASE("identify dynamics takes unequal sample intervals") {
+  const Plant plant;
+  RecordOptions o;
+  o.jitter = 0.5;
+  require_recovers(identify_dynamics(record(plant, o)), plant, 1e-5, 1e-5);
+}
+
+TEST_CASE("identify dynamics finds zero drag where there is none") {
+  Plant plant;
+  plant.linear_drag = 0;
+  plant.angular_drag = 0;
+  const DynamicsFitd fit = identify_dynamics(record(plant, {}));
+  require_recovers(fit, plant, 1e-9, 1e-9);
+}
+
+TEST_CASE("identify dynamics with measurement noise is close and its residual is the noise") {
+  const Plant plant;
+  RecordOptions o;
+  o.samples = 6000;
+  o.speed_noise = 0.002;
+  o.turn_noise = 0.004;
+  for (unsigned seed : {3u, 17u, 2026u}) {
+    o.seed = seed;
+    const DynamicsFitd fit = identify_dynamics(record(plant, o));
+    require_recovers(fit, plant, 0.005, 0.01);
+    // The step v_k+1 − v_k carries two independent noises: √2 σ.
+    CHECK(fit.linear.residual == Approx(std::sqrt(2.0) * o.speed_noise).epsilon(0.1));
+    CHECK(fit.angular.residual == Approx(std::sqrt(2.0) * o.turn_noise).epsilon(0.1));
+  }
+}
+
+TEST_CASE("identify dynamics scales with the command") {
+  // Twice the mass and drag under twice the force give the same speeds: the fit doubles.
+  Plant plant, heavy;
+  heavy.mass = 2 * plant.mass;
+  heavy.linear_drag = 2 * plant.linear_drag;
+  ExcitationRecordd r = record(plant, {});
+  r.force *= 2;
+  const DynamicsFitd fit = identify_dynamics(r);
+  CHECK(fit.linear.inertia == Approx(heavy.mass).epsilon(1e-5).margin(0));
+  CHECK(fit.linear.drag == Approx(heavy.linear_drag).epsilon(1e-5).margin(0));
+  CHECK(fit.angular.inertia == Approx(plant.inertia).epsilon(1e-5).margin(0));
+}
+
+TEST_CASE("identify dynamics feeds tune practical") {
+  const Plant plant;
+  DynamicRobotd robot;
+  robot.model = identify_dynamics(record(plant, {})).model();
+  robot.max_force = 30;
+  robot.max_torque = 4;
+  const PracticalDynamicParamsd p = tune_practical(robot);
+  CHECK(p.model.mass == Approx(plant.mass).epsilon(1e-5).margin(0));
+  CHECK(p.model.inertia == Approx(plant.inertia).epsilon(1e-5).margin(0));
+}
+
+TEST_CASE("identify dynamics in float") {
+  RecordOptions o;
+  o.samples = 800;
+  const ExcitationRecordd r = record(Plant{}, o);
+  ExcitationRecordf f;
+  f.time = r.time.cast<float>();
+  f.force = r.force.cast<float>();
+  f.torque = r.torque.cast<float>();
+  f.speed = r.speed.cast<float>();
+  f.turn_rate = r.turn_rate.cast<float>();
+  const DynamicsFitf fit = identify_dynamics(f);
+  CHECK(fit.linear.inertia == Approx(14.0).epsilon(1e-2).margin(0));
+  CHECK(fit.angular.inertia == Approx(0.79).epsilon(1e-2).margin(0));
+}
+
+TEST_CASE("identify dynamics refuses a record it cannot fit and names the field") {
+  const ExcitationRecordd good = record(Plant{}, {});
+  {
+    ExcitationRecordd r = good;
+    r.time.resize(2);
+    r.force.resize(2);
+    r.torque.resize(2);
+    r.speed.resize(2);
+    r.turn_rate.resize(2);
+    CHECK(field_of(r) == "ExcitationRecord::time");
+  }
+  {
+    ExcitationRecordd r = good;
+    r.speed.conservativeResize(good.speed.size() - 1);
+    CHECK(field_of(r) == "ExcitationRecord::speed");
+  }
+  {
+    ExcitationRecordd r = good;
+    r.turn_rate[5] = std::nan("");
+    CHECK(field_of(r) == "ExcitationRecord::turn_rate");
+  }
+  {
+    ExcitationRecordd r = good;
+    r.time[7] = r.time[6];
+    CHECK(field_of(r) == "ExcitationRecord::time");
+  }
+  {
+    ExcitationRecordd r = good;  // no force: the linear channel is not excited
+    r.force.setZero();
+    r.speed.setZero();
+    CHECK(field_of(r) == "ExcitationRecord::force");
+  }
+  {
+    ExcitationRecordd r = good;  // the speed going against the torque: I < 0
+    r.turn_rate = -r.turn_rate;
+    CHECK(field_of(r) == "ExcitationRecord::torque");
+  }
+  CHECK(field_of(good) == "(accepted)");
+}
