@@ -24,3 +24,22 @@ foreach(study robustness sweep compare dock)
   add_executable(${study} ${study}.cpp)
   target_link_libraries(${study} PRIVATE unicycle_control_studies_core unicycle_control_dev_options)
 endforeach()
+
+# With MuJoCo (Debian: libmujoco-dev), `compare --plant mujoco` runs the force-driven controllers
+# on studies/mujoco/diff_drive.xml. Found by hand: Debian 12's mujocoConfig.cmake names an
+# include directory (libqhull_r) that the package does not install.
+find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h)
+find_library(MUJOCO_LIBRARY mujoco)
+if(MUJOCO_INCLUDE_DIR AND MUJOCO_LIBRARY)
+  message(STATUS "studies: MuJoCo found (${MUJOCO_LIBRARY}): compare --plant mujoco")
+  add_library(unicycle_control_studies_mujoco INTERFACE)
+  target_include_directories(unicycle_control_studies_mujoco SYSTEM INTERFACE ${MUJOCO_INCLUDE_DIR})
+  target_link_libraries(unicycle_control_studies_mujoco INTERFACE unicycle_control_studies_core
+    ${MUJOCO_LIBRARY})
+  target_compile_definitions(unicycle_control_studies_mujoco INTERFACE
+    UNICYCLE_CONTROL_STUDIES_MUJOCO
+    UNICYCLE_CONTROL_STUDIES_MJCF="${CMAKE_CURRENT_SOURCE_DIR}/mujoco/diff_drive.xml")
+  target_link_libraries(compare PRIVATE unicycle_control_studies_mujoco)
+else()
+  message(STATUS "studies: MuJoCo not found (libmujoco-dev): compare without --plant")
+endif()

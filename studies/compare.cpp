@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <fstream>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -25,6 +26,9 @@
 #include "core/starts.hpp"
 #include "core/streaming.hpp"
 #include "unicycle_control/unicycle_control.hpp"
+#ifdef UNICYCLE_CONTROL_STUDIES_MUJOCO
+#include "mujoco/mujoco_plant.hpp"
+#endif
 
 namespace uc = unicycle_control;
 using studies::Outcome;
@@ -39,6 +43,10 @@ constexpr const char* kRunHeader =
     "index,robot,controller,start,x0,y0,theta0,reached,reach_time,excursion_ratio,"
     "max_turn_rate,winding_turns,switches,final_error,held,cause,t_bound";
 
+// With --plant: the plant's own columns, after the others.
+constexpr const char* kPlantSummaryColumns = ",wheel_slip_max,saturated_pct";
+constexpr const char* kPlantRunColumns = ",wheel_slip,saturated_pct";
+
 struct Options {
   studies::Robot robot;
   studies::Scenario scenario;
@@ -49,6 +57,7 @@ struct Options {
   long shard = 0, shards = 1;
   std::string summary, csv, paths;
   int progress = -1;
+  std::shared_ptr<const studies::PlantFactory> plant;  // --plant: null for the model's RK4
 };
 
 uc::Posed start_pose(const Options& o, long k) {
@@ -192,6 +201,15 @@ Options parse(int argc, char** argv) {
   app.add_option("--csv", o.csv, "one row per run and controller (merge shards with sweep merge)");
   app.add_option("--paths", o.paths,
                  "the paths (t, x, y, theta at 10 Hz) of each controller's three worst runs");
+  std::string plant = "model";
+#ifdef UNICYCLE_CONTROL_STUDIES_MUJOCO
+  app.add_option("--plant", plant,
+                 "dynamic robot: model (the dynamic unicycle, RK4) | mujoco (the MuJoCo "
+                 "differential-drive robot, " UNICYCLE_CONTROL_STUDIES_MJCF
+                 ": its F, N limits from the wheels' torque limits, its m and I identified from "
+                 "an excitation run unless --mass and --inertia are given) | mujoco:FILE.xml")
+      ->capture_default_str();
+#endif
   std::string progress = "auto";
   app.add_option("--progress", progress, "auto (on a terminal) | on | off")
       ->check(CLI::IsMember({"auto", "on", "off"}))
@@ -207,6 +225,37 @@ Options parse(int argc, char** argv) {
   const bool force = o.robot.drive == studies::Drive::kForce;
   o.robot.limit_a = limits ? limits->first : force ? 20 : 1;
   o.robot.limit_b = limits ? limits->second : force ? 20 : 2;
+  if (plant != "model") {
+#ifdef UNICYCLE_CONTROL_STUDIES_MUJOCO
+    if (!force) cli::fail("--plant " + plant + ": needs --robot dynamic");
+    std::string file = UNICYCLE_CONTROL_STUDIES_MJCF;
+    if (plant.rfind("mujoco:", 0) == 0) {
+      file = plant.substr(7);
+    } else if (plant != "mujoco") {
+      cli::fail("--plant: model, mujoco or mujoco:FILE.xml, got " + plant);
+    }
+    const auto factory = std::make_shared<studies::mujoco::Factory>(file);
+    const studies::mujoco::Model& model = factory->model();
+    if (!limits) {
+      o.robot.limit_a = model.max_force();
+      o.robot.limit_b = model.max_torque();
+    }
+    if (app.count("--mass") == 0 || app.count("--inertia") == 0) {
+      // As a user would: a 30 s excitation on the robot, m and I (and drag) by least squares.
+      const uc::DynamicsFitd fit = uc::identify_dynamics(studies::mujoco::excite(
+          model, o.robot.speed_cap, o.robot.turn_cap, 30, 1 / o.robot.rate, 1));
+      if (app.count("--mass") == 0) o.robot.mass = fit.linear.inertia;
+      if (app.count("--inertia") == 0) o.robot.inertia = fit.angular.inertia;
+      std::printf(
+          "identified on %s: m %.4g kg (drag %.3g N s/m, residual %.2g m/s), I %.4g kg m^2 "
+          "(drag %.3g N m s/rad, residual %.2g rad/s)\n",
+          file.c_str(), fit.linear.inertia, fit.linear.drag, fit.linear.residual,
+          fit.angular.inertia, fit.angular.drag, fit.angular.residual);
+    }
+    o.plant = factory;
+    o.scenario.plant = o.plant.get();
+#endif
+  }
   o.starts = studies::StartFamily::named(starts);
   if (radius) std::tie(o.starts.radius_min, o.starts.radius_max) = *radius;
   const std::vector<const studies::Controller*> known = studies::controllers(o.robot.drive);
@@ -240,6 +289,7 @@ struct Tally {
   streaming::PrintedQuantiles final_error{"%.3g"};
   streaming::PrintedQuantiles bound{"%.2f"};  // the start's rotate-drive-rotate time
   double excursion = 0, turn_rate = 0, winding = 0, command_ratio = 0;
+  double wheel_slip = 0, saturated = 0;  // an external plant's: max, and the sum of the shares
   long reached = 0, held = 0;
   // Worst first: not reached, then the largest final error, then the largest excursion; ties in
   // start order (a stable sort of all runs would give the same three).
@@ -254,6 +304,8 @@ struct Tally {
     excursion = std::max(excursion, r.excursion);
     turn_rate = std::max(turn_rate, r.turn_rate);
     winding = std::max(winding, r.winding);
+    wheel_slip = std::max(wheel_slip, r.wheel_slip);
+    saturated += r.saturated;
     reached += r.reached ? 1 : 0;
     held += r.held ? 1 : 0;
     const auto worse = [](const Outcome& x, const Outcome& y) {
@@ -279,7 +331,7 @@ int compare(const Options& o) {
   std::optional<streaming::AtomicFile> csv;
   if (!o.csv.empty()) {
     csv.emplace(o.csv, "--csv");
-    csv->stream() << kRunHeader << '\n';
+    csv->stream() << kRunHeader << (o.plant ? kPlantRunColumns : "") << '\n';
   }
   streaming::ProgressBar bar(progress, starts * nc, done, "runs");
   // Run i is start i / nc with controller i % nc; rows go out in that order as they complete.
@@ -302,13 +354,18 @@ int compare(const Options& o) {
                       start[0], start[1], start[2], r.reached ? 1 : 0, r.reach_time, r.excursion,
                       r.turn_rate, r.winding, r.switches, r.final_error, r.held ? 1 : 0,
                       r.cause.c_str(), t_bound);
-        csv->stream() << row << '\n';
+        csv->stream() << row;
+        if (o.plant) {
+          std::snprintf(row, sizeof row, ",%.4g,%.4g", r.wheel_slip, 100 * r.saturated);
+          csv->stream() << row;
+        }
+        csv->stream() << '\n';
       },
       done);
   bar.finish();
 
   std::ostringstream summary;
-  summary << kSummaryHeader << '\n';
+  summary << kSummaryHeader << (o.plant ? kPlantSummaryColumns : "") << '\n';
   std::printf(
       "%ld %s starts (shard %ld/%ld), seed %lu, %s robot, %g Hz, %s s, limits %g,%g, noise "
       "%g m %g deg, delay %ld\n",
@@ -340,12 +397,26 @@ int compare(const Options& o) {
                   t.winding, t.switches.percentile(99), t.final_error.percentile(90),
                   100.0 * static_cast<double>(t.held) / n, format_time(t90_bound).c_str(),
                   ratio_text, t.command_ratio);
-    summary << row << '\n';
+    summary << row;
+    if (o.plant) {
+      std::snprintf(row, sizeof row, ",%.4g,%.2f", t.wheel_slip, 100 * t.saturated / n);
+      summary << row;
+    }
+    summary << '\n';
     std::printf("%-14s %7.1f%% %7s %7s %6s %9.3f %9.3f %8.3f %9.0f %10.3g %6.1f%% %7.3f\n", name,
                 pct, t50.empty() ? "-" : t50.c_str(), t90.empty() ? "-" : t90.c_str(),
                 ratio_text[0] == 0 ? "-" : ratio_text, t.excursion, t.turn_rate, t.winding,
                 t.switches.percentile(99), t.final_error.percentile(90),
                 100.0 * static_cast<double>(t.held) / n, t.command_ratio);
+  }
+  if (o.plant) {
+    std::printf("on %s: wheel slip max [m/s], updates with a wheel at its torque limit [%%]:\n",
+                o.plant->name().c_str());
+    for (long c = 0; c < nc; ++c) {
+      const Tally& t = tallies[static_cast<std::size_t>(c)];
+      std::printf("%-14s %9.4g %6.2f%%\n", o.controllers[static_cast<std::size_t>(c)]->name,
+                  t.wheel_slip, 100 * t.saturated / static_cast<double>(starts));
+    }
   }
   std::printf("t90_bound (rotate-drive-rotate within the limits): %s s\n",
               format_time(tallies.empty() ? 0.0 : tallies[0].bound.percentile(90)).c_str());

@@ -63,6 +63,8 @@ struct Outcome {
   bool held = false;
   double command_ratio = 0;  // max |command| / its bound over both channels (<= 1: within)
   std::string cause;         // empty when reached
+  double wheel_slip = 0;     // an external plant's: its largest wheel slip speed [m/s]
+  double saturated = 0;      // ... and the share of updates with a wheel at its torque limit
 };
 
 /// Builds an Outcome from a run's records (observe()), its commands (command()) and its end

@@ -7,12 +7,14 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <memory>
 #include <random>
 #include <type_traits>
 #include <vector>
 
 #include "core/hooks.hpp"
 #include "core/outcome.hpp"
+#include "core/plant.hpp"
 #include "core/robot.hpp"
 #include "core/starts.hpp"
 #include "unicycle_control/dynamic_model.hpp"
@@ -33,6 +35,8 @@ struct Scenario {
   double noise_xy = 0;         // sigma of measured x and y [m]
   double noise_theta_deg = 0;  // sigma of measured theta [deg]
   long delay = 0;              // commands applied this many control periods late
+  // The force-driven robot's plant: null for the dynamic unicycle (RK4), else a physics engine's.
+  const PlantFactory* plant = nullptr;
 };
 
 /// (t, x, y, theta) of a run at 10 Hz, for --paths.
@@ -94,6 +98,24 @@ Outcome run_start(const Scenario& scenario, const Robot& robot, Loop& loop,
   };
   State end;
   if constexpr (kForce) {
+    if (scenario.plant != nullptr) {
+      // The same sampling, hooks and records as run_sampled(), on the external plant.
+      const std::unique_ptr<ExternalPlant> external = scenario.plant->make();
+      external->reset(start);
+      const long updates = std::lround(options.duration / options.control_period);
+      for (long k = 0; k < updates; ++k) {
+        const double t = static_cast<double>(k) * options.control_period;
+        const State state = external->state();
+        const auto out = loop.update(t, measure(t, state));
+        const Input applied = actuate(t, state, out.command);
+        const Input given = external->step(applied, options.control_period);
+        observe(uc::Record<State, Input>{t, state, out.command, given, out.law, out.status});
+      }
+      Outcome outcome = recorder.finish(external->state());
+      outcome.wheel_slip = external->max_slip();
+      outcome.saturated = external->saturated_share();
+      return outcome;
+    }
     uc::DynamicModelParamsd plant;
     plant.mass = robot.mass;
     plant.inertia = robot.inertia;

@@ -1,0 +1,68 @@
+#!/usr/bin/env python3
+"""ctest check of `compare --plant mujoco` (studies/compare.cpp, studies/mujoco/): the practical
+dynamic controller, its m and I identified on the MuJoCo robot by compare itself, from seeded
+starts in a 5 m disc (a seed the docs do not use).
+
+  check_mujoco_compare.py COMPARE [--seed S] [--samples N]
+
+The practical mode's guarantees on a plant it was not derived for: every run held near the goal
+(within 3 cm and 3 degrees over the last 10 s), the excursion at most 1.1 of the start distance,
+every command within the robot's limits; the identified mass between the chassis' rigid-body
+mass and that plus twice it (the wheels' spin inertia adds to it, nothing takes away); the summary
+and the per-run CSV carry the plant's columns (wheel slip, saturation) with values in range.
+"""
+import argparse
+import csv
+import os
+import re
+import subprocess
+import sys
+import tempfile
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("compare")
+    ap.add_argument("--seed", type=int, default=2027)
+    ap.add_argument("--samples", type=int, default=8)
+    args = ap.parse_args()
+    failures = []
+
+    def need(ok, what):
+        if not ok:
+            failures.append(what)
+
+    with tempfile.TemporaryDirectory() as tmp:
+        summary = os.path.join(tmp, "summary.csv")
+        runs = os.path.join(tmp, "runs.csv")
+        out = subprocess.run(
+            [args.compare, "--robot", "dynamic", "--plant", "mujoco", "--samples",
+             str(args.samples), "--seed", str(args.seed), "--starts", "disc", "--radius", "0,5",
+             "--controllers", "practical", "--threads", "2", "--summary", summary, "--csv", runs],
+            check=True, stdout=subprocess.PIPE, text=True).stdout
+        rows = list(csv.DictReader(open(summary)))
+        per_run = list(csv.DictReader(open(runs)))
+    m = re.search(r"identified on \S+: m ([0-9.]+) kg", out)
+    need(m is not None, "no identification line in the output")
+    if m:
+        mass = float(m.group(1))
+        need(12.2 <= mass <= 24.4, f"identified m {mass} kg outside [12.2, 24.4]")
+    need(len(rows) == 1 and rows[0]["controller"] == "practical", f"summary rows {rows}")
+    for r in rows:
+        need(float(r["held_pct"]) == 100.0, f"held {r['held_pct']} %")
+        need(float(r["max_excursion_ratio"]) <= 1.1, f"excursion {r['max_excursion_ratio']}")
+        need(float(r["max_command_ratio"]) <= 1.0 + 1e-9, f"command {r['max_command_ratio']}")
+        need(0 <= float(r["saturated_pct"]) <= 100, f"saturated {r['saturated_pct']}")
+        need(0 <= float(r["wheel_slip_max"]) < 1, f"wheel slip {r['wheel_slip_max']} m/s")
+    need(len(per_run) == args.samples, f"{len(per_run)} runs in the CSV")
+    for r in per_run:
+        need("wheel_slip" in r and "saturated_pct" in r, "per-run plant columns missing")
+        break
+    if failures:
+        print("\n".join(failures))
+        sys.exit(1)
+    print("all mujoco compare checks passed")
+
+
+if __name__ == "__main__":
+    main()
