@@ -167,6 +167,17 @@ TEST_CASE("docking takes goal updates until the last stretch then holds the goal
   CHECK(loop.phase() == DockingPhase::kApproach);
 }
 
+TEST_CASE("docking takes a measurement stamped as the last one", "[docking]") {
+  // Two sensors (or two features) seen in one frame: the same stamp, neither older.
+  KinematicDocking loop(kinematic_params(), docking_loop_params());
+  REQUIRE(loop.perceive(Posed(0, 0, 0), 0.004, 0.02, 1.0) == GoalUpdate::kRestarted);
+  CHECK(loop.perceive(Posed(0.002, 0, 0), 0.004, 0.02, 1.0) == GoalUpdate::kUpdated);
+  // Fused: two equal-σ measurements give their mean with σ / √2.
+  CHECK(loop.dock()[0] == Approx(0.001).margin(1e-12));
+  CHECK(loop.filter().position_sigma() == Approx(0.004 / std::sqrt(2.0)).epsilon(1e-12));
+  CHECK(loop.perceive(Posed(0, 0, 0), 0.004, 0.02, std::nextafter(1.0, 0.0)) == GoalUpdate::kStale);
+}
+
 TEST_CASE("docking parameters are validated by name", "[docking]") {
   DockingParamsd d;
   CHECK_NOTHROW(d.validate());

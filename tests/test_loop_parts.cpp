@@ -216,6 +216,11 @@ TEST_CASE("safety brake passes a pose command and scales a channel by its respon
   CHECK(brake.apply(s, Wrenchd(-4, 4)) == Wrenchd(0, 2));
   brake.reset();
   CHECK(brake.apply(s, Wrenchd(-4, 4)) == Wrenchd(-4, 4));
+  // After reset() no response has been seen: a first speed that grew with its sign since the
+  // last apply() before it leaves the gain whole.
+  brake.reset();
+  s << 0, 0, 0, 1.3, -1.2;
+  CHECK(brake.apply(s, Wrenchd(-4, 4)) == Wrenchd(-4, 4));
 }
 
 TEST_CASE("control loop runs its parts in order the same as each alone", "[parts]") {

@@ -24,9 +24,9 @@ using test_support::kPi;
 }  // namespace
 
 TEST_CASE("select_law with the previous law applies the hysteresis threshold", "[slips]") {
-  // η̄ = 3, h = 1.25: at |η| = 3.5 the memoryless rule and a previous singularity law give the
-  // singularity law; a previous invariant law keeps the invariant one (3.5 < η̄ + h = 4.25); at
-  // |η| = 4.5 every rule leaves it.
+  // η̄ = 3, h = 1.25 (distinct, so that swapping them shows): at |η| = 3.5 the memoryless rule
+  // and a previous singularity law give the singularity law; a previous invariant law keeps the
+  // invariant one (3.5 < η̄ + h = 4.25); at |η| = 4.5 every rule leaves it.
   KinematicControllerParamsd p;
   p.eta_bar = 3;
   p.eta_hysteresis = 1.25;
@@ -37,6 +37,10 @@ TEST_CASE("select_law with the previous law applies the hysteresis threshold", "
   CHECK(k.select_law(inside, Law::kSingularity) == Law::kSingularity);
   CHECK(k.select_law(inside, Law::kInvariant) == Law::kInvariant);
   CHECK(k.select_law(beyond, Law::kInvariant) == Law::kSingularity);
+  // At |η| = 2, above h but below η̄, a previous singularity law gives way to the invariant one:
+  // the threshold after the singularity law is η̄, not h.
+  const Posed between = pose_from_integrator(IntegratorStated(0.6, 0.8, 2.0));
+  CHECK(k.select_law(between, Law::kSingularity) == Law::kInvariant);
   // The same as compute's choice.
   CHECK(k.compute(inside, Law::kInvariant).law == k.select_law(inside, Law::kInvariant));
   // And for a practical controller (floored switch): r_f = 0 here so η is the paper's.
@@ -49,6 +53,7 @@ TEST_CASE("select_law with the previous law applies the hysteresis threshold", "
   CHECK(pk.select_law(inside) == Law::kSingularity);
   CHECK(pk.select_law(inside, Law::kInvariant) == Law::kInvariant);
   CHECK(pk.select_law(beyond, Law::kInvariant) == Law::kSingularity);
+  CHECK(pk.select_law(between, Law::kSingularity) == Law::kInvariant);
 }
 
 TEST_CASE("safety guard measures the distance from the goal, not the world origin", "[slips]") {

@@ -71,8 +71,8 @@ class Model {
     return drive_.params().max_wheel_torque * drive_.params().track_width /
            drive_.params().wheel_radius;
   }
-  /// The rigid-body values a CAD model gives: the total mass, and the inertia about the vertical
-  /// axis through the axle's centre, wheels as point-free bodies (no spin inertia counted).
+  /// The total mass of the robot's bodies, as a CAD model gives it (the wheels' spin inertia,
+  /// which a rolling robot adds, not counted).
   double mass() const { return model_->body_subtreemass[chassis_]; }
 
   int chassis() const { return chassis_; }
