@@ -17,8 +17,8 @@ namespace unicycle_control::python {
 
 namespace py = pybind11;
 
-/// Any array-like of N real numbers as a fixed-size vector. A wrong shape is a ValueError, a
-/// non-numeric value a TypeError; both name the argument.
+/// Any array-like of N real numbers as a fixed-size vector (N = Eigen::Dynamic: any 1-D length).
+/// A wrong shape is a ValueError, a non-numeric value a TypeError; both name the argument.
 template <int N>
 Eigen::Matrix<double, N, 1> vector_arg(const py::handle& value, const char* name) {
   py::array array;
@@ -38,7 +38,11 @@ Eigen::Matrix<double, N, 1> vector_arg(const py::handle& value, const char* name
     throw py::type_error(std::string(name) + " must hold real numbers, got dtype " +
                          py::str(array.dtype()).cast<std::string>());
   }
-  if (array.ndim() != 1 || array.shape(0) != N) {
+  if (array.ndim() != 1 || (N != Eigen::Dynamic && array.shape(0) != N)) {
+    if (N == Eigen::Dynamic) {
+      throw py::value_error(std::string(name) + " must be 1-D, got " +
+                            std::to_string(array.ndim()) + " dimensions");
+    }
     std::string shape = "(";
     for (py::ssize_t i = 0; i < array.ndim(); ++i) {
       shape += (i ? ", " : "") + std::to_string(array.shape(i));
@@ -50,7 +54,8 @@ Eigen::Matrix<double, N, 1> vector_arg(const py::handle& value, const char* name
   const auto doubles = py::array_t<double, py::array::forcecast>::ensure(array);
   const auto view = doubles.template unchecked<1>();
   Eigen::Matrix<double, N, 1> vector;
-  for (int i = 0; i < N; ++i) vector[i] = view(i);
+  if constexpr (N == Eigen::Dynamic) vector.resize(view.shape(0));
+  for (Eigen::Index i = 0; i < vector.size(); ++i) vector[i] = view(i);
   return vector;
 }
 

@@ -179,6 +179,42 @@ void bind_models(py::module_& m) {
   m.def(
       "tune_practical", [](const DynamicRobotd& robot) { return tune_practical(robot); },
       py::arg("robot"), "PracticalDynamicParams for a force-driven robot.");
+  py::class_<ChannelFitd>(m, "ChannelFit",
+                          "One channel's fit: m dv/dt = F - d v (or I dw/dt = N - d w).")
+      .def_readonly("inertia", &ChannelFitd::inertia, "m [kg] or I [kg m^2]")
+      .def_readonly("drag", &ChannelFitd::drag, "d [N s/m] or [N m s/rad]")
+      .def_readonly("residual", &ChannelFitd::residual,
+                    "RMS of the fit's error in the speed's step [m/s or rad/s]")
+      .def("__repr__", [](const ChannelFitd& f) {
+        return "ChannelFit(inertia=" + py::repr(py::float_(f.inertia)).cast<std::string>() +
+               ", drag=" + py::repr(py::float_(f.drag)).cast<std::string>() +
+               ", residual=" + py::repr(py::float_(f.residual)).cast<std::string>() + ")";
+      });
+  py::class_<DynamicsFitd>(m, "DynamicsFit", "What identify_dynamics() returns.")
+      .def_readonly("linear", &DynamicsFitd::linear, "m, the linear drag and the residual in v")
+      .def_readonly("angular", &DynamicsFitd::angular, "I, the angular drag and the residual in w")
+      .def("model", &DynamicsFitd::model, "m and I as DynamicModelParams (for DynamicRobot.model)")
+      .def("__repr__", [](const DynamicsFitd& f) {
+        return "DynamicsFit(linear=" + py::repr(py::cast(f.linear)).cast<std::string>() +
+               ", angular=" + py::repr(py::cast(f.angular)).cast<std::string>() + ")";
+      });
+  m.def(
+      "identify_dynamics",
+      [](const py::object& time, const py::object& force, const py::object& torque,
+         const py::object& speed, const py::object& turn_rate) {
+        ExcitationRecordd record;
+        record.time = vector_arg<Eigen::Dynamic>(time, "time");
+        record.force = vector_arg<Eigen::Dynamic>(force, "force");
+        record.torque = vector_arg<Eigen::Dynamic>(torque, "torque");
+        record.speed = vector_arg<Eigen::Dynamic>(speed, "speed");
+        record.turn_rate = vector_arg<Eigen::Dynamic>(turn_rate, "turn_rate");
+        return identify_dynamics(record);
+      },
+      py::arg("time"), py::arg("force"), py::arg("torque"), py::arg("speed"), py::arg("turn_rate"),
+      "m, I and the linear drags by least squares from a recorded excitation: at each sample "
+      "time [s] the F [N] and N [N m] applied until the next sample and the measured v [m/s] "
+      "and omega [rad/s] (1-D arrays of one length >= 3, time increasing). Raises "
+      "InvalidParameter naming the field for a record it cannot fit.");
   m.def(
       "practical_loop_params", [] { return practical_loop_params<double>(); },
       "The ControlLoopParams the practical mode is run with: stop at the goal once the latest "

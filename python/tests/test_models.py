@@ -102,3 +102,49 @@ def test_any_real_array_like_is_accepted():
     expected = uc.to_integrator(np.array([1.0, 2.0, 0.5]))
     for value in ([1, 2, 0.5], (1.0, 2.0, 0.5), np.array([1, 2, 0.5], dtype=np.float32)):
         np.testing.assert_allclose(uc.to_integrator(value), expected, atol=1e-7)
+
+
+def exact_record(mass, linear_drag, inertia, angular_drag, samples=2000, period=0.01):
+    """Piecewise-constant commands on m dv/dt = F - d v (and the same in omega), integrated in
+    closed form over each held interval."""
+    gen = np.random.default_rng(7)
+    t = np.arange(samples) * period
+    force = np.repeat(gen.uniform(-20, 20, samples // 40 + 1), 40)[:samples]
+    torque = np.repeat(gen.uniform(-4, 4, samples // 40 + 1), 40)[:samples]
+
+    def response(u, m, d):
+        x = np.zeros(samples)
+        for k in range(samples - 1):
+            rest = u[k] / d
+            x[k + 1] = rest + (x[k] - rest) * math.exp(-d / m * period)
+        return x
+
+    return t, force, torque, response(force, mass, linear_drag), response(torque, inertia,
+                                                                          angular_drag)
+
+
+def test_identify_dynamics_recovers_the_plant():
+    t, f, n, v, w = exact_record(14.0, 0.6, 0.79, 0.3)
+    fit = uc.identify_dynamics(time=t, force=f, torque=n, speed=list(v), turn_rate=w)
+    assert fit.linear.inertia == pytest.approx(14.0, rel=1e-5)
+    assert fit.linear.drag == pytest.approx(0.6, rel=1e-5)
+    assert fit.angular.inertia == pytest.approx(0.79, rel=1e-5)
+    assert fit.angular.drag == pytest.approx(0.3, rel=1e-5)
+    assert fit.model().mass == fit.linear.inertia and fit.model().inertia == fit.angular.inertia
+    assert repr(fit).startswith("DynamicsFit(linear=ChannelFit(inertia=14.0")
+    robot = uc.DynamicRobot(model=fit.model(), max_force=30.0, max_torque=4.0)
+    assert uc.tune_practical(robot).model.mass == pytest.approx(14.0, rel=1e-5)
+
+
+def test_identify_dynamics_names_what_it_refuses():
+    t, f, n, v, w = exact_record(14.0, 0.6, 0.79, 0.3, samples=200)
+    with pytest.raises(uc.InvalidParameter) as e:
+        uc.identify_dynamics(t, f, n, v[:-1], w)
+    assert e.value.field == "ExcitationRecord::speed"
+    with pytest.raises(uc.InvalidParameter) as e:
+        uc.identify_dynamics(t, np.zeros_like(f), n, np.zeros_like(v), w)
+    assert e.value.field == "ExcitationRecord::force"
+    with pytest.raises(ValueError, match="turn_rate must be 1-D"):
+        uc.identify_dynamics(t, f, n, v, np.c_[w, w])
+    with pytest.raises(TypeError, match="time must hold real numbers"):
+        uc.identify_dynamics(["a"] * 200, f, n, v, w)
