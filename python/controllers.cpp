@@ -2,6 +2,7 @@
 #include "bindings.hpp"
 
 #include <optional>
+#include <type_traits>
 #include <unicycle_control/unicycle_control.hpp>
 #include <variant>
 
@@ -19,7 +20,7 @@ typename Controller::State state_arg(const py::object& value, const char* name) 
 }
 
 template <typename Controller>
-void bind_controller(py::module_& m, const char* name, const char* doc) {
+py::class_<Controller> bind_controller(py::module_& m, const char* name, const char* doc) {
   using Params = typename Controller::Params;
   py::class_<Controller> cls(m, name, doc);
   cls.def(py::init<const Params&>(), py::arg("params") = Params{},
@@ -91,6 +92,7 @@ void bind_controller(py::module_& m, const char* name, const char* doc) {
   // Sizes as class attributes (a static property cannot carry a docstring).
   cls.attr("state_size") = kStateSize<Controller>;
   cls.attr("input_size") = 2;
+  return cls;
 }
 
 /// A getter of the Python ControlLoop: f applied to whichever C++ loop it holds.
@@ -143,10 +145,33 @@ void bind_controllers(py::module_& m) {
       m, "PracticalKinematicController",
       "The practical mode for limited, sampled robots: law (6) with a noise floor, the bounded "
       "escape law, (v, omega) scaled into the robot's limits along its direction.");
-  bind_controller<PracticalDynamicControllerd>(
+  auto practical_dynamic = bind_controller<PracticalDynamicControllerd>(
       m, "PracticalDynamicController",
       "The practical kinematic command tracked in (F, N) with the model's m and I, braking "
       "bounds on the reference.");
+  {
+    using PDC = PracticalDynamicControllerd;
+    practical_dynamic
+        .def(
+            "reference",
+            [](const PDC& c, const py::object& state, std::optional<Law> previous) {
+              const auto s = state_arg<PDC>(state, "state");
+              const auto out = previous ? c.reference(s, *previous) : c.reference(s);
+              return control_output(to_array(out.input), out.law);
+            },
+            py::arg("state"), py::arg("previous") = py::none(),
+            "ControlOutput((v_ref, omega_ref), law): the velocity compute() tracks.")
+        .def(
+            "track",
+            [](const PDC& c, const py::object& state, const py::object& reference,
+               const py::object& disturbance) {
+              return to_array(c.track(state_arg<PDC>(state, "state"),
+                                      vector_arg<2>(reference, "reference"),
+                                      vector_arg<2>(disturbance, "disturbance")));
+            },
+            py::arg("state"), py::arg("reference"), py::arg("disturbance") = py::make_tuple(0, 0),
+            "(F, N) = (m b_v (v_ref - v), I b_w (omega_ref - omega)) + disturbance, clamped.");
+  }
 
   py::class_<AnyLoop> loop(
       m, "ControlLoop",
@@ -215,6 +240,22 @@ void bind_controllers(py::module_& m) {
       .def_property_readonly("switch_count",
                              on_loop([](const auto& a) { return a.switch_count(); }),
                              "switches of law since the last reset")
+      .def_property_readonly(
+          "disturbance",
+          [](const AnyLoop& l) -> py::object {
+            return std::visit(
+                [](const auto& a) -> py::object {
+                  using Loop = std::decay_t<decltype(a)>;
+                  if constexpr (std::is_same_v<typename Loop::Disturbance, DisturbanceEstimated>) {
+                    return to_array(a.disturbance().wrench);
+                  } else {
+                    return py::none();
+                  }
+                },
+                l.loop);
+          },
+          "the disturbance estimate (F_d, N_d) of a PracticalDynamicParams loop (zero while "
+          "its disturbance_bandwidth is 0), None for the others")
       .def_property_readonly(
           "switch_times",
           [](const AnyLoop& l) {

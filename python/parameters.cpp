@@ -185,7 +185,10 @@ void bind_parameters(py::module_& m) {
                  "beta |N|/I"),
       field<PDP>("outward_fraction", &PDP::outward_fraction,
                  "epsilon [-], in (0, 1]: moving away, references low enough to stop within "
-                 "epsilon max(d, 1 m)"));
+                 "epsilon max(d, 1 m)"),
+      field<PDP>("disturbance_bandwidth", &PDP::disturbance_bandwidth,
+                 "b_d [1/s], >= 0: the disturbance observer, F - m dv/dt low-passed at b_d and "
+                 "fed forward (a ControlLoop keeps the estimate); 0: off"));
 
   using GT = GoalToleranced;
   py::class_<GT> gt(m, "GoalTolerance", "When the goal counts as reached (all bounds at once).");

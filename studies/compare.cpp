@@ -189,6 +189,12 @@ Options parse(int argc, char** argv) {
          "dynamic robot: the controllers' m and I are the robot's times these factors "
          "(default: 1,1)")
       ->type_name("FM,FI");
+  app.add_option("--observer", o.robot.observer_ratio,
+                 "dynamic robot: the practical mode's disturbance observer at b_d = R min(b_v, "
+                 "b_w) (0: off, the default; docs/mujoco.md)")
+      ->check(CLI::Range(0.0, 100.0))
+      ->type_name("R")
+      ->capture_default_str();
   app.add_option("--delay", delay, "commands applied this many control periods late")
       ->check(cli::whole_number(0, 1000))
       ->type_name("K")
@@ -375,6 +381,10 @@ int compare(const Options& o) {
   if (o.robot.drive == studies::Drive::kForce) {
     std::printf("m %g kg, I %g kg m^2, speeds kept to %g m/s, %g rad/s\n", o.robot.mass,
                 o.robot.inertia, o.robot.speed_cap, o.robot.turn_cap);
+    if (o.robot.observer_ratio > 0) {
+      std::printf("practical: disturbance observer, b_d = %g min(b_v, b_w)\n",
+                  o.robot.observer_ratio);
+    }
   }
   std::printf("%-14s %8s %7s %7s %6s %9s %9s %8s %9s %10s %7s %7s\n", "controller", "reached",
               "t50", "t90", "/bound", "excursion", "turn rate", "winding", "switches", "final p90",

@@ -30,6 +30,7 @@ add_executable(unicycle_control_tests
   test_goal_updates.cpp
   test_docking.cpp
   test_identification.cpp
+  test_disturbance_observer.cpp
   test_autodiff.cpp)
 target_link_libraries(unicycle_control_tests PRIVATE
   unicycle_control::unicycle_control unicycle_control_catch_main unicycle_control_dev_options)

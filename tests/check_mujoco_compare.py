@@ -10,6 +10,8 @@ The practical mode's guarantees on a plant it was not derived for: every run hel
 every command within the robot's limits; the identified mass between the chassis' rigid-body
 mass and that plus twice it (the wheels' spin inertia adds to it, nothing takes away); the summary
 and the per-run CSV carry the plant's columns (wheel slip, saturation) with values in range.
+With the disturbance observer on (--observer 1), every run reaches the goal (within 1 cm and 1
+degree from some time on), which friction keeps proportional tracking from.
 """
 import argparse
 import csv
@@ -42,6 +44,14 @@ def main():
             check=True, stdout=subprocess.PIPE, text=True).stdout
         rows = list(csv.DictReader(open(summary)))
         per_run = list(csv.DictReader(open(runs)))
+        observed = os.path.join(tmp, "observed.csv")
+        subprocess.run(
+            [args.compare, "--robot", "dynamic", "--plant", "mujoco", "--samples",
+             str(args.samples), "--seed", str(args.seed), "--starts", "disc", "--radius", "0,5",
+             "--controllers", "practical", "--observer", "1", "--threads", "2",
+             "--summary", observed],
+            check=True, stdout=subprocess.DEVNULL)
+        with_observer = list(csv.DictReader(open(observed)))
     m = re.search(r"identified on \S+: m ([0-9.]+) kg", out)
     need(m is not None, "no identification line in the output")
     if m:
@@ -55,6 +65,12 @@ def main():
         need(0 <= float(r["saturated_pct"]) <= 100, f"saturated {r['saturated_pct']}")
         need(0 <= float(r["wheel_slip_max"]) < 1, f"wheel slip {r['wheel_slip_max']} m/s")
     need(len(per_run) == args.samples, f"{len(per_run)} runs in the CSV")
+    # With the disturbance observer the friction no longer stops it short: every run reaches.
+    for r in with_observer:
+        need(float(r["reached_pct"]) == 100.0, f"with --observer 1: reached {r['reached_pct']} %")
+        need(float(r["held_pct"]) == 100.0, f"with --observer 1: held {r['held_pct']} %")
+        need(float(r["max_command_ratio"]) <= 1.0 + 1e-9,
+             f"with --observer 1: command {r['max_command_ratio']}")
     for r in per_run:
         need("wheel_slip" in r and "saturated_pct" in r, "per-run plant columns missing")
         break

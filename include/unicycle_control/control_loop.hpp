@@ -16,6 +16,7 @@
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <type_traits>
 
 #include "unicycle_control/control_output.hpp"
 #include "unicycle_control/detail/numeric.hpp"
@@ -30,6 +31,23 @@
 #include "unicycle_control/switch_log.hpp"
 
 namespace unicycle_control {
+
+namespace detail {
+
+// The disturbance estimate a ControlLoop keeps: the controller's Disturbance where it has one
+// (PracticalDynamicController), else nothing.
+template <typename Controller, typename = void>
+struct LoopDisturbance {
+  static constexpr bool kHas = false;
+  struct type {};
+};
+template <typename Controller>
+struct LoopDisturbance<Controller, std::void_t<typename Controller::Disturbance>> {
+  static constexpr bool kHas = true;
+  using type = typename Controller::Disturbance;
+};
+
+}  // namespace detail
 
 /// @brief Behaviour of a ControlLoop beyond the controller's own parameters (the η switch's
 /// hysteresis is the controller's: `eta_hysteresis` in its Params).
@@ -92,6 +110,9 @@ class ControlLoop {
   using Scalar = typename State::Scalar;     ///< float or double
   /// @brief The input bounds a ControlLoop may apply.
   using Limits = typename Controller::Limits;
+  /// @brief The disturbance estimate the loop keeps: the controller's Disturbance for
+  /// PracticalDynamicController, an empty type for the others.
+  using Disturbance = typename detail::LoopDisturbance<Controller>::type;
 
   /// @brief The result of one update().
   struct Output {
@@ -178,6 +199,7 @@ class ControlLoop {
     command_.setZero();
     log_.clear();
     brake_.reset();
+    disturbance_ = Disturbance{};
   }
 
   /// @brief One control period: the command for the measured state at time @p t [s].
@@ -208,18 +230,21 @@ class ControlLoop {
       command_ = brake_.apply(relative, controller_.stop(relative));
       return finish(LoopStatus::kSafetyStop);
     }
-    // Judged where stop() would leave the robot: a braking robot latched at the edge of the
-    // tolerance would otherwise come to rest outside it.
-    if (latch_.update(controller_.stopping_state(relative)) && params_.stop_at_goal) {
+    // Judged where stop() would leave the robot, and where it is: a braking robot latched at
+    // the edge of the tolerance would otherwise come to rest outside it. Braking ends between
+    // the two (straight, no further than stopping_state(): friction or a stronger brake than the
+    // model's stop it shorter), and the tolerance is convex, so the rest is within it too.
+    if (latch_.update(stopping_state(relative), params_.tolerance.contains(relative)) &&
+        params_.stop_at_goal) {
       command_ = controller_.stop(relative);
       return finish(LoopStatus::kGoalReached);
     }
-    const ControlOutput<Input> out =
-        has_law_ ? controller_.compute(relative, law_) : controller_.compute(relative);
+    const ControlOutput<Input> out = compute(t, relative);
     if (has_law_ && out.law != law_) log_.record(t);
     has_law_ = true;
     law_ = out.law;
     command_ = limits_ ? limit(out.input, *limits_) : out.input;
+    remember_command();
     return finish(latch_.within() ? LoopStatus::kGoalReached : LoopStatus::kRunning);
   }
 
@@ -237,6 +262,11 @@ class ControlLoop {
   long switch_count() const noexcept { return log_.count(); }
   /// @brief Times of the most recent switches.
   const SwitchLog<Scalar>& switch_log() const noexcept { return log_; }
+  /// @brief The disturbance estimate of a controller with an observer
+  /// (PracticalDynamicParams::disturbance_bandwidth > 0): d̂ is zero until the second update
+  /// and after reset(), kept across goal updates, frozen while the loop stops at the goal or
+  /// for safety.
+  const Disturbance& disturbance() const noexcept { return disturbance_; }
   /// @brief The goal pose.
   const Pose<Scalar>& goal() const noexcept { return goal_.goal(); }
   /// @brief The controller.
@@ -251,6 +281,38 @@ class ControlLoop {
       if (!detail::is_finite(v[i])) return false;
     }
     return true;
+  }
+
+  // The controller's command, with the law it chose last time for its hysteresis; with a
+  // disturbance observer, the estimate updated by this measurement and fed forward.
+  ControlOutput<Input> compute(const Scalar& t, const State& relative) noexcept {
+    if constexpr (detail::LoopDisturbance<Controller>::kHas) {
+      if (controller_.params().disturbance_bandwidth > Scalar(0)) {
+        const auto reference =
+            has_law_ ? controller_.reference(relative, law_) : controller_.reference(relative);
+        if (!disturbance_.primed || t > disturbance_time_) {
+          disturbance_ = controller_.observe(disturbance_, relative, Scalar(t - disturbance_time_));
+          disturbance_time_ = t;
+        }
+        return {controller_.track(relative, reference.input, disturbance_.wrench), reference.law};
+      }
+    }
+    return has_law_ ? controller_.compute(relative, law_) : controller_.compute(relative);
+  }
+
+  // The observer measures the disturbance from the command held until the next update.
+  void remember_command() noexcept {
+    if constexpr (detail::LoopDisturbance<Controller>::kHas) disturbance_.command = command_;
+  }
+
+  // Where the goal latch judges the robot: the controller's stopping_state(), braking against
+  // the friction the disturbance estimate holds where the controller has one.
+  State stopping_state(const State& relative) const noexcept {
+    if constexpr (detail::LoopDisturbance<Controller>::kHas) {
+      return controller_.stopping_state(relative, disturbance_.wrench);
+    } else {
+      return controller_.stopping_state(relative);
+    }
   }
 
   Output finish(LoopStatus status) noexcept {
@@ -274,6 +336,8 @@ class ControlLoop {
   LoopStatus status_ = LoopStatus::kRunning;
   Input command_ = Input::Zero();
   SwitchLog<Scalar> log_;
+  Disturbance disturbance_{};
+  Scalar disturbance_time_ = Scalar(0);  // the last update the observer took
 };
 
 UNICYCLE_CONTROL_SCALAR_ALIASES(ControlLoopParams);

@@ -184,6 +184,13 @@ struct PracticalDynamicParams {
   /// within ε max(d, 1 m) with β |F|/m, d the distance to the goal: the share of the excursion
   /// left to braking (the tracking lag takes the rest).
   Scalar outward_fraction = Scalar(0.05);
+  /// b_d [1/s], ≥ 0: the bandwidth of the disturbance observer, which estimates the force and
+  /// torque the robot loses to what the model leaves out (friction, drag, a slope, motor
+  /// losses), d̂ = F − m v̇ low-passed at b_d, and adds it to the tracking, so the robot tracks
+  /// as the model it was derived on does and the practical mode's guarantees carry over
+  /// (docs/mujoco.md). The estimate is run state: ControlLoop keeps it
+  /// (PracticalDynamicController::observe()). 0 (default): off, proportional tracking alone.
+  Scalar disturbance_bandwidth = Scalar(0);
 
   /// @throws InvalidParameter naming the first invalid field.
   void validate() const {
@@ -203,6 +210,8 @@ struct PracticalDynamicParams {
       throw InvalidParameter("PracticalDynamicParams::outward_fraction",
                              detail::format_value(outward_fraction), "must be <= 1");
     }
+    detail::require_non_negative("PracticalDynamicParams::disturbance_bandwidth",
+                                 disturbance_bandwidth);
   }
 };
 
@@ -230,11 +239,20 @@ struct PracticalDynamicControllerSpec
     return params.kinematic;
   }
 
-  /// @brief The robot input for the laws' output @p u at @p z.
-
+  /// @brief The robot input for the laws' output @p u at @p z: reference(), tracked with no
+  /// disturbance estimate.
   UNICYCLE_CONTROL_INLINE static Input input(const PowerForm<Scalar>& z, const State& state,
                                              const IntegratorInput<Scalar>& u,
                                              const Params& params) noexcept {
+    return track(state, reference(z, state, u, params), Input::Zero(), params);
+  }
+
+  /// @brief The (v_ref, ω_ref) input() tracks: the laws' (v, ω) for @p u at @p z, scaled along
+  /// its direction into bounds that can still be braked.
+  UNICYCLE_CONTROL_INLINE static Velocity<Scalar> reference(const PowerForm<Scalar>& z,
+                                                            const State& /*state*/,
+                                                            const IntegratorInput<Scalar>& u,
+                                                            const Params& params) noexcept {
     using std::abs;
     using std::min;
     using std::sqrt;
@@ -260,15 +278,24 @@ struct PracticalDynamicControllerSpec
     const auto positive = [](const Scalar& bound) {
       return bound > Scalar(0) ? bound : std::numeric_limits<Scalar>::min();
     };
-    return track(state,
-                 detail::limit_pair(Eigen::Matrix<Scalar, 2, 1>(wanted), positive(speed),
-                                    positive(turn), LimitMode::kPreserveDirection),
-                 params);
+    return detail::limit_pair(Eigen::Matrix<Scalar, 2, 1>(wanted), positive(speed), positive(turn),
+                              LimitMode::kPreserveDirection);
+  }
+
+  /// @brief The tracking of @p reference with the disturbance estimate @p disturbance (F_d,
+  /// N_d) fed forward: F = m b_v (v_ref − v) + F_d, N = I b_ω (ω_ref − ω) + N_d, clamped to
+  /// |F|, |N|.
+  UNICYCLE_CONTROL_INLINE static Input track(const State& state, const Velocity<Scalar>& reference,
+                                             const Input& disturbance,
+                                             const Params& params) noexcept {
+    return detail::limit_pair(
+        Eigen::Matrix<Scalar, 2, 1>(proportional(state, reference, params) + disturbance),
+        params.max_force, params.max_torque, LimitMode::kClamp);
   }
 
   /// @brief Braking to rest: the tracking of (v, ω) = 0.
   static Input stop(const State& state, const Params& params) noexcept {
-    return track(state, Velocity<Scalar>::Zero(), params);
+    return track(state, Velocity<Scalar>::Zero(), Input::Zero(), params);
   }
 
   /// @brief Where stop() brings the robot to rest, by the controller's model: the braking
@@ -292,9 +319,8 @@ struct PracticalDynamicControllerSpec
     return rest;
   }
 
- private:
-  // The signed distance a speed @p speed covers while tracked to 0 at bandwidth @p b with the
-  // deceleration clamped at @p a_max.
+  /// @brief The signed distance a speed @p speed covers while tracked to 0 at bandwidth @p b
+  /// with the deceleration clamped at @p a_max (stopping_state()'s, per channel).
   static Scalar braking_distance(const Scalar& speed, const Scalar& b,
                                  const Scalar& a_max) noexcept {
     using std::abs;
@@ -306,25 +332,144 @@ struct PracticalDynamicControllerSpec
     return speed < Scalar(0) ? -distance : distance;
   }
 
-  UNICYCLE_CONTROL_INLINE static Input track(const State& state, const Velocity<Scalar>& reference,
-                                             const Params& params) noexcept {
-    VelocityFeedbackGains<Scalar> gains;  // F = m b_v (v_ref − v), N = I b_ω (ω_ref − ω)
+ private:
+  // F = m b_v (v_ref − v), N = I b_ω (ω_ref − ω), unclamped.
+  UNICYCLE_CONTROL_INLINE static Input proportional(const State& state,
+                                                    const Velocity<Scalar>& reference,
+                                                    const Params& params) noexcept {
+    VelocityFeedbackGains<Scalar> gains;
     gains.force_gain = params.model.mass * params.speed_bandwidth;
     gains.torque_gain = params.model.inertia * params.turn_bandwidth;
-    return detail::limit_pair(Eigen::Matrix<Scalar, 2, 1>(track_velocity(state, reference, gains)),
-                              params.max_force, params.max_torque, LimitMode::kClamp);
+    return track_velocity(state, reference, gains);
   }
+};
+
+/// @brief What the practical dynamic controller's disturbance observer keeps between updates
+/// (PracticalDynamicController::observe()).
+template <typename Scalar>
+struct DisturbanceEstimate {
+  /// d̂ = (F_d, N_d) [N, N m]: what the robot's force and torque lose to what the model leaves
+  /// out, m v̇ = F − F_d, I ω̇ = N − N_d (friction and drag oppose the motion: F_d v > 0).
+  Wrench<Scalar> wrench = Wrench<Scalar>::Zero();
+  Velocity<Scalar> speed = Velocity<Scalar>::Zero();  ///< (v, ω) at the last update
+  Wrench<Scalar> command = Wrench<Scalar>::Zero();    ///< the (F, N) held since; the caller's
+  bool primed = false;  ///< whether speed and command are a last update's
 };
 
 /// @brief Practical dynamic controller: the practical kinematic command, tracked in force and
 /// torque within |F|, |N| bounds.
+///
+/// Its compute() is stateless and proportional. With disturbance_bandwidth > 0, ControlLoop
+/// runs it in steps each period, which a loop of one's own can call too: reference() (the law
+/// and (v_ref, ω_ref)), observe() (the disturbance estimate, run state the caller keeps),
+/// track() with the estimate, then the command stored in the estimate.
 template <typename Scalar>
 class PracticalDynamicController
     : public SwitchedController<PracticalDynamicControllerSpec<Scalar>> {
+  using Base = SwitchedController<PracticalDynamicControllerSpec<Scalar>>;
+  using Spec = PracticalDynamicControllerSpec<Scalar>;
+
  public:
-  using SwitchedController<PracticalDynamicControllerSpec<Scalar>>::SwitchedController;
+  using Base::Base;
+  using typename Base::Input;
+  using typename Base::State;
+  /// @brief The run state of the disturbance observer.
+  using Disturbance = DisturbanceEstimate<Scalar>;
+
+  /// @brief The law the memoryless rule selects at @p state and the (v_ref, ω_ref) compute()
+  /// tracks.
+  UNICYCLE_CONTROL_INLINE ControlOutput<Velocity<Scalar>> reference(
+      const State& state) const noexcept {
+    return this->compute_mapped(state, nullptr, reference_map());
+  }
+  /// @brief As reference(state), with the hysteresis after the law @p previous.
+  UNICYCLE_CONTROL_INLINE ControlOutput<Velocity<Scalar>> reference(const State& state,
+                                                                    Law previous) const noexcept {
+    return this->compute_mapped(state, &previous, reference_map());
+  }
+  /// @brief (F, N) tracking @p reference from @p state with the disturbance @p disturbance
+  /// (F_d, N_d) fed forward, clamped to |F|, |N| (compute()'s input when it is zero).
+  UNICYCLE_CONTROL_INLINE Input track(const State& state, const Velocity<Scalar>& reference,
+                                      const Wrench<Scalar>& disturbance) const noexcept {
+    return Spec::track(state, reference, disturbance, this->params());
+  }
+  /// @brief The estimate @p estimate after the update at @p state, @p dt [s] after the last:
+  /// each channel's d̂ moves towards what the held command and the speed change measure,
+  /// F − m Δv / dt (N − I Δω / dt), by 1 − e^(−b_d dt), within |F| (|N|); the speed is
+  /// recorded. Unprimed (the first update), or with dt ≤ 0 or b_d = 0, d̂ is kept.
+  Disturbance observe(const Disturbance& estimate, const State& state,
+                      const Scalar& dt) const noexcept {
+    using std::expm1;
+    using std::max;
+    using std::min;
+    const auto& p = this->params();
+    Disturbance next = estimate;
+    const Velocity<Scalar> speed(state[state_index::kV], state[state_index::kOmega]);
+    if (estimate.primed && dt > Scalar(0) && p.disturbance_bandwidth > Scalar(0)) {
+      const Scalar gain = -expm1(-p.disturbance_bandwidth * dt);  // 1 − e^(−b_d dt)
+      const Scalar inertia[2] = {p.model.mass, p.model.inertia};
+      const Scalar bound[2] = {p.max_force, p.max_torque};
+      for (int i = 0; i < 2; ++i) {
+        const Scalar measured =
+            estimate.command[i] - inertia[i] * (speed[i] - estimate.speed[i]) / dt;
+        const Scalar moved = estimate.wrench[i] + gain * (measured - estimate.wrench[i]);
+        next.wrench[i] = min(bound[i], max(-bound[i], moved));
+      }
+    }
+    next.speed = speed;
+    next.primed = true;
+    return next;
+  }
+  /// @brief stopping_state() with the friction @p disturbance says the robot brakes against:
+  /// a channel whose d̂ opposes its speed brakes by m v̇ = −m b v − f sign v, f = |d̂|, and stops
+  /// in (|v| − c ln(1 + |v| / c)) / b, c = f / (m b), not |v| / b (where b |v| ≤ |F|/m, as at
+  /// the goal latch; beyond, the frictionless distance, longer). So the goal latch's stop ends
+  /// where it judged, not short of it.
+  State stopping_state(const State& state, const Wrench<Scalar>& disturbance) const noexcept {
+    using std::cos;
+    using std::sin;
+    const auto& p = this->params();
+    const Scalar s = braking_distance(state[state_index::kV], disturbance[input_index::kLinear],
+                                      p.model.mass, p.speed_bandwidth, p.max_force / p.model.mass);
+    const Scalar turn =
+        braking_distance(state[state_index::kOmega], disturbance[input_index::kAngular],
+                         p.model.inertia, p.turn_bandwidth, p.max_torque / p.model.inertia);
+    State rest = state;
+    const Scalar theta = state[state_index::kTheta];
+    rest[state_index::kX] += s * cos(theta);
+    rest[state_index::kY] += s * sin(theta);
+    rest[state_index::kTheta] += turn;
+    return rest;
+  }
+  using Base::stopping_state;
+
+ private:
+  // The signed distance @p speed brakes over at bandwidth @p b, deceleration bound @p a_max,
+  // against the friction @p disturbance estimates on a body of inertia @p mass: Coulomb where
+  // b |v| ≤ a_max, Spec's frictionless distance elsewhere and without friction.
+  static Scalar braking_distance(const Scalar& speed, const Scalar& disturbance, const Scalar& mass,
+                                 const Scalar& b, const Scalar& a_max) noexcept {
+    using std::abs;
+    using std::log1p;
+    const Scalar magnitude = abs(speed);
+    const Scalar friction = disturbance * speed > Scalar(0) ? abs(disturbance) : Scalar(0);
+    if (!(friction > Scalar(0)) || b * magnitude > a_max) {
+      return Spec::braking_distance(speed, b, a_max);
+    }
+    const Scalar c = friction / (mass * b);  // the speed error that balances it [m/s]
+    const Scalar distance = (magnitude - c * log1p(magnitude / c)) / b;
+    return speed < Scalar(0) ? -distance : distance;
+  }
+
+  UNICYCLE_CONTROL_INLINE auto reference_map() const noexcept {
+    return
+        [this](const PowerForm<Scalar>& z, const State& state, const IntegratorInput<Scalar>& u) {
+          return Spec::reference(z, state, u, this->params());
+        };
+  }
 };
 
+UNICYCLE_CONTROL_SCALAR_ALIASES(DisturbanceEstimate);
 UNICYCLE_CONTROL_SCALAR_ALIASES(PracticalKinematicParams);
 UNICYCLE_CONTROL_SCALAR_ALIASES(PracticalKinematicControllerSpec);
 UNICYCLE_CONTROL_SCALAR_ALIASES(PracticalKinematicController);

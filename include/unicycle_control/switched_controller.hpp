@@ -5,6 +5,8 @@
 /// TrackedKinematicControllerSpec); a new controller is a new Spec, not a new copy of this.
 #pragma once
 
+#include <utility>
+
 #include "unicycle_control/control_output.hpp"
 #include "unicycle_control/detail/inline.hpp"
 #include "unicycle_control/detail/validation.hpp"
@@ -166,12 +168,33 @@ class SwitchedController {
   /// @brief The parameters, as validated by the constructor.
   const Params& params() const noexcept { return params_; }
 
- private:
+ protected:
   /// @brief The converging law: (6), (8), or (6) with a noise floor.
   using InvariantLaw = typename Spec::InvariantLaw;
   /// @brief The law on D_η̄: (7), (9), or the escape law.
   using SingularityLaw = typename Spec::SingularityLaw;
 
+  /// @brief compute()'s pipeline with @p map(z, state, u) in place of Spec::input: for a
+  /// controller that exposes what its input map starts from (the practical dynamic one's
+  /// (v_ref, ω_ref)).
+  /// @param state the robot's state in the goal's frame
+  /// @param previous the law active before this call, or none (the memoryless rule)
+  /// @param map the output for the power form, the state and the laws' (u1, u2)
+  template <typename Map>
+  UNICYCLE_CONTROL_INLINE auto compute_mapped(const State& state, const Law* previous,
+                                              const Map& map) const noexcept
+      -> ControlOutput<decltype(map(std::declval<const PowerForm<Scalar>&>(), state,
+                                    std::declval<const typename InvariantLaw::Input&>()))> {
+    const auto& s = switched();
+    const Scalar threshold =
+        previous ? switch_threshold(s.eta_bar, s.eta_hysteresis, *previous) : s.eta_bar;
+    const PowerForm<Scalar> z = to_power_form(state, heading_of(state));
+    const Coordinates x = Spec::coordinates(z, state);
+    const Law law = Spec::select_law(x, threshold, params_);
+    return {map(z, state, evaluate(law, x)), law};
+  }
+
+ private:
   UNICYCLE_CONTROL_INLINE static HeadingTrig<Scalar> heading_of(const State& state) {
     return HeadingTrig<Scalar>::of(state[state_index::kTheta]);
   }

@@ -175,3 +175,32 @@ def test_update_goal_keeps_the_run_and_reports_jumps_and_stale_estimates():
     assert jumpy.update_goal((0.04, 0.0, 0.0)) == uc.GoalUpdate.UPDATED
     assert jumpy.update_goal((0.1, 0.0, 0.0)) == uc.GoalUpdate.RESTARTED
     assert jumpy.goal.tolist() == [0.1, 0.0, 0.0]
+
+
+def test_practical_dynamic_reference_track_and_the_loop_disturbance_estimate():
+    # reference() and track() with no disturbance are compute(); a ControlLoop with the observer
+    # on measures F - m dv/dt from its held command and low-passes it at b_d.
+    p = uc.PracticalDynamicParams()
+    p.model.mass, p.model.inertia = 12.5, 0.8
+    p.speed_bandwidth, p.turn_bandwidth, p.disturbance_bandwidth = 9.0, 6.0, 5.0
+    c = uc.PracticalDynamicController(p)
+    s0 = np.array([0.05, -0.02, 0.03, 0.0, 0.0])
+    ref = c.reference(s0)
+    out = c.compute(s0)
+    assert ref.law == out.law
+    assert np.array_equal(c.track(s0, ref.input), out.input)
+    p.disturbance_bandwidth = -1.0
+    with pytest.raises(ValueError, match="disturbance_bandwidth"):
+        uc.PracticalDynamicController(p)
+    p.disturbance_bandwidth = 5.0
+    loop = uc.ControlLoop(p)
+    first = loop.update(0.0, s0)
+    assert np.array_equal(loop.disturbance, [0, 0])
+    s1 = np.array([0.05, -0.02, 0.03, 0.01, -0.02])
+    loop.update(0.01, s1)
+    gain = 1 - math.exp(-5.0 * 0.01)
+    measured = np.asarray(first.command) - np.array([12.5 * 0.01, 0.8 * -0.02]) / 0.01
+    assert np.allclose(loop.disturbance, gain * measured, rtol=1e-12, atol=1e-12)
+    loop.reset()
+    assert np.array_equal(loop.disturbance, [0, 0])
+    assert uc.ControlLoop(uc.KinematicControllerParams()).disturbance is None

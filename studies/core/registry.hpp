@@ -2,6 +2,7 @@
 // A new baseline is its header in baselines/ and one line per drive in controllers() below.
 #pragma once
 
+#include <algorithm>
 #include <string>
 #include <utility>
 #include <vector>
@@ -81,6 +82,8 @@ inline uc::PracticalDynamicParamsd tuned_dynamic(const Robot& r) {
   uc::PracticalDynamicParamsd params = uc::tune_practical(robot);
   params.model.mass *= r.mass_factor;
   params.model.inertia *= r.inertia_factor;
+  params.disturbance_bandwidth =
+      r.observer_ratio * std::min(params.speed_bandwidth, params.turn_bandwidth);
   return params;
 }
 

@@ -27,8 +27,9 @@ struct Robot {
   double speed_cap = 1, turn_cap = 2;          // force-driven: the |v|, |omega| to keep to
   double mass = 10, inertia = 15;              // force-driven: the plant's m [kg], I [kg m^2]
   double mass_factor = 1, inertia_factor = 1;  // the controllers' m and I over the plant's
-  double rate = 100;                           // control rate [Hz]
-  double position_noise = 0;                   // sigma of x, y the tuner is told [m]
+  double observer_ratio = 0;  // force-driven practical mode: b_d / min(b_v, b_w), >= 0
+  double rate = 100;          // control rate [Hz]
+  double position_noise = 0;  // sigma of x, y the tuner is told [m]
 
   /// The |v|, |omega| bounds: the limits on a velocity-driven robot, the caps on a force-driven.
   double max_speed() const { return drive == Drive::kVelocity ? limit_a : speed_cap; }

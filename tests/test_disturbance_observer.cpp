@@ -1,0 +1,302 @@
+// The practical dynamic controller's disturbance observer (PracticalDynamicParams::
+// disturbance_bandwidth): off, it is the proportional controller bit for bit; against a
+// constant disturbance it measures it exactly and converges to it geometrically (closed form),
+// so the tracking has no error left (proportional alone leaves d / (m b)); the estimate stays
+// within |F|, |N|; in a ControlLoop against drag the model lacks the robot settles nearly as
+// soon as the frictionless one; braking against Coulomb friction ends where stopping_state() with
+// the estimate says.
+#include <algorithm>
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "test_support.hpp"
+#include "unicycle_control/control_loop.hpp"
+#include "unicycle_control/dynamic_model.hpp"
+#include "unicycle_control/practical_controller.hpp"
+#include "unicycle_control/practical_tuning.hpp"
+#include "unicycle_control/rk4.hpp"
+#include "unicycle_control/sampled_simulation.hpp"
+
+using namespace unicycle_control;
+
+namespace {
+
+// m, I, bounds and bandwidths all distinct, so a swapped channel cannot pass unseen.
+PracticalDynamicParamsd distinct_params() {
+  DynamicRobotd robot;
+  robot.model.mass = 12.5;
+  robot.model.inertia = 0.8;
+  robot.max_force = 30;
+  robot.max_torque = 7.5;
+  robot.max_speed = 0.8;
+  robot.max_turn_rate = 1.7;
+  PracticalDynamicParamsd p = tune_practical(robot);
+  p.speed_bandwidth = 9;
+  p.turn_bandwidth = 6;
+  p.disturbance_bandwidth = 6;  // b_ω, the ratio 1 compare --observer uses
+  return p;
+}
+
+// The dynamic unicycle (1b) with linear drag: what a caster and tyres oppose to the motion and
+// the controller's model leaves out.
+struct DragModel {
+  using State = DynamicStated;
+  using Input = Wrenchd;
+  DynamicModeld model;
+  double force = 0, torque = 0;  // [N s/m], [N m s/rad]
+  State derivative(const State& s, const Input& u) const {
+    const Input drag(force * s[state_index::kV], torque * s[state_index::kOmega]);
+    return model.derivative(s, Input(u - drag));
+  }
+};
+
+}  // namespace
+
+TEST_CASE("disturbance observer off is the proportional controller", "[practical][observer]") {
+  PracticalDynamicParamsd p = distinct_params();
+  const PracticalDynamicControllerd c(p);
+  for (const DynamicStated& s :
+       {DynamicStated(0.7, -0.4, 0.3, 0.2, -0.5), DynamicStated(0, 0.05, 0, 0, 0),
+        DynamicStated(-2, 1, 3, -0.6, 1.2), DynamicStated(0, 0, 0, 0, 0)}) {
+    const auto reference = c.reference(s);
+    const auto out = c.compute(s);
+    CHECK(reference.law == out.law);
+    CHECK(c.track(s, reference.input, Wrenchd::Zero()) == out.input);
+    for (const Law previous : {Law::kInvariant, Law::kSingularity}) {
+      CHECK(c.reference(s, previous).law == c.compute(s, previous).law);
+      CHECK(c.track(s, c.reference(s, previous).input, Wrenchd::Zero()) ==
+            c.compute(s, previous).input);
+    }
+    // By hand: F = m b_v (v_ref − v) + F_d, N = I b_ω (ω_ref − ω) + N_d, here unclamped.
+    const Wrenchd d(0.3, -0.07);
+    const Wrenchd by_hand(p.model.mass * p.speed_bandwidth * (reference.input[0] - s[3]) + d[0],
+                          p.model.inertia * p.turn_bandwidth * (reference.input[1] - s[4]) + d[1]);
+    if (std::abs(by_hand[0]) < p.max_force && std::abs(by_hand[1]) < p.max_torque) {
+      const Wrenchd tracked = c.track(s, reference.input, d);
+      CHECK(tracked[0] == Approx(by_hand[0]).margin(1e-12));
+      CHECK(tracked[1] == Approx(by_hand[1]).margin(1e-12));
+    }
+  }
+  // A loop with disturbance_bandwidth 0 commands exactly what compute() does.
+  p.disturbance_bandwidth = 0;
+  ControlLoop<PracticalDynamicControllerd> loop(p);
+  const PracticalDynamicControllerd off(p);
+  DynamicStated s(1.2, -0.3, 0.4, 0.1, 0.2);
+  Law law = Law::kSingularity;
+  for (int k = 0; k < 50; ++k) {
+    const auto out = loop.update(0.01 * k, s);
+    const auto expected = k == 0 ? off.compute(s) : off.compute(s, law);
+    CHECK(out.command == expected.input);
+    law = expected.law;
+    s[0] -= 0.01;
+    s[3] += 0.002;
+  }
+  CHECK(loop.disturbance().wrench == Wrenchd::Zero());
+}
+
+TEST_CASE("disturbance observer step is the measured disturbance low-passed at b_d",
+          "[practical][observer]") {
+  const PracticalDynamicParamsd p = distinct_params();
+  const PracticalDynamicControllerd c(p);
+  DisturbanceEstimated e;
+  e.wrench = Wrenchd(0.5, -0.25);
+  e.speed = Velocityd(0.1, -0.2);
+  e.command = Wrenchd(3, -1);
+  e.primed = true;
+  const DynamicStated s(0, 0, 0, 0.115, -0.22);  // Δv = 0.015 m/s, Δω = −0.02 rad/s in 0.02 s
+  const DisturbanceEstimated next = c.observe(e, s, 0.02);
+  const double gain = 1 - std::exp(-6 * 0.02);
+  const double f_measured = 3 - 12.5 * 0.015 / 0.02, n_measured = -1 - 0.8 * -0.02 / 0.02;
+  CHECK(next.wrench[0] == Approx(0.5 + gain * (f_measured - 0.5)).epsilon(1e-12));
+  CHECK(next.wrench[1] == Approx(-0.25 + gain * (n_measured + 0.25)).epsilon(1e-12));
+  CHECK(next.speed == Velocityd(0.115, -0.22));
+  CHECK(next.command == e.command);  // the caller's to set
+  // Unprimed, no time, or off: the estimate is kept and the speed recorded.
+  DisturbanceEstimated fresh = e;
+  fresh.primed = false;
+  CHECK(c.observe(fresh, s, 0.02).wrench == e.wrench);
+  CHECK(c.observe(fresh, s, 0.02).primed);
+  CHECK(c.observe(e, s, 0.0).wrench == e.wrench);
+  PracticalDynamicParamsd off = p;
+  off.disturbance_bandwidth = 0;
+  CHECK(PracticalDynamicControllerd(off).observe(e, s, 0.02).wrench == e.wrench);
+  // Within |F| and |N| whatever it measures.
+  DisturbanceEstimated huge = e;
+  huge.command = Wrenchd(1e6, -1e6);
+  for (int k = 0; k < 100; ++k) huge = c.observe(huge, s, 0.02);
+  CHECK(huge.wrench[0] == p.max_force);
+  CHECK(huge.wrench[1] == -p.max_torque);
+}
+
+TEST_CASE("disturbance observer converges to a constant disturbance and removes its error",
+          "[practical][observer]") {
+  // Each channel: M v̇ = F − d, F held over T. Then M Δv / T = F − d exactly, the observer
+  // measures d every update, and d̂_k = d (1 − (1 − g)^k), g = 1 − e^(−b_d T). Proportional
+  // tracking alone settles at v_ref − v = d / (M b).
+  const PracticalDynamicParamsd p = distinct_params();
+  const PracticalDynamicControllerd c(p);
+  const double period = 0.01, d_force = 4.0, d_torque = 1.1;
+  const Velocityd reference(0.3, -0.4);
+  const double g = 1 - std::exp(-p.disturbance_bandwidth * period);
+  const auto run = [&](bool observe, int updates) {
+    DynamicStated s = DynamicStated::Zero();
+    DisturbanceEstimated e;
+    for (int k = 0; k < updates; ++k) {
+      if (observe) e = c.observe(e, s, period);
+      const Wrenchd u = c.track(s, reference, e.wrench);
+      e.command = u;
+      s[3] += period * (u[0] - d_force) / p.model.mass;  // exact for a held force
+      s[4] += period * (u[1] - d_torque) / p.model.inertia;
+    }
+    return std::make_pair(s, e);
+  };
+  for (const int k : {2, 5, 20}) {
+    // The first update primes (k − 1 measurements after it).
+    const DisturbanceEstimated e = run(true, k).second;
+    CHECK(e.wrench[0] == Approx(d_force * (1 - std::pow(1 - g, k - 1))).epsilon(1e-9));
+    CHECK(e.wrench[1] == Approx(d_torque * (1 - std::pow(1 - g, k - 1))).epsilon(1e-9));
+  }
+  const auto [proportional, none] = run(false, 3000);
+  CHECK(none.wrench == Wrenchd::Zero());
+  CHECK(reference[0] - proportional[3] ==
+        Approx(d_force / (p.model.mass * p.speed_bandwidth)).epsilon(1e-6));
+  CHECK(reference[1] - proportional[4] ==
+        Approx(d_torque / (p.model.inertia * p.turn_bandwidth)).epsilon(1e-6));
+  const auto [observed, e] = run(true, 3000);
+  CHECK(observed[3] == Approx(reference[0]).margin(1e-9));
+  CHECK(observed[4] == Approx(reference[1]).margin(1e-9));
+  CHECK(e.wrench[0] == Approx(d_force).epsilon(1e-9));
+  CHECK(e.wrench[1] == Approx(d_torque).epsilon(1e-9));
+}
+
+TEST_CASE("disturbance observer braking distance against Coulomb friction",
+          "[practical][observer]") {
+  // M v̇ = −M b v − f sign v from v0: an independent RK4 integration to rest against
+  // stopping_state() with d̂ = f sign v0 (and with d̂ against the motion: frictionless).
+  const PracticalDynamicParamsd p = distinct_params();
+  const PracticalDynamicControllerd c(p);
+  const auto brake = [](double v0, double mass, double b, double f) {
+    double v = v0, x = 0;
+    const double h = 1e-5;
+    while (v * v0 > 0) {
+      // Friction opposes v0's direction until the stop (the sign fixed: a smooth ODE to v = 0).
+      const auto rhs = [&](double speed) { return -b * speed - f / mass * (v0 > 0 ? 1.0 : -1.0); };
+      const double k1 = rhs(v), k2 = rhs(v + h / 2 * k1), k3 = rhs(v + h / 2 * k2),
+                   k4 = rhs(v + h * k3);
+      const double next = v + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+      if (next * v0 <= 0) {  // the last partial step, linear to v = 0
+        x += v / 2 * (h * v / (v - next));
+        break;
+      }
+      x += h / 2 * (v + next);
+      v = next;
+    }
+    return x;
+  };
+  for (const double v0 : {0.02, -0.015}) {
+    const DynamicStated s(0.1, -0.2, 0.3, v0, -1.3 * v0);
+    const Wrenchd friction(0.9 * (v0 > 0 ? 1 : -1), 0.2 * (v0 < 0 ? 1 : -1));
+    const DynamicStated rest = c.stopping_state(s, friction);
+    const double along = brake(v0, p.model.mass, p.speed_bandwidth, 0.9);
+    const double turn = brake(-1.3 * v0, p.model.inertia, p.turn_bandwidth, 0.2);
+    CHECK(rest[0] == Approx(0.1 + along * std::cos(0.3)).margin(2e-7));
+    CHECK(rest[1] == Approx(-0.2 + along * std::sin(0.3)).margin(2e-7));
+    CHECK(rest[2] == Approx(0.3 + turn).margin(2e-7));
+    CHECK(std::abs(along) < std::abs(v0) / p.speed_bandwidth);  // shorter than frictionless
+    // A d̂ that pushes along the motion is no friction to brake against.
+    CHECK(c.stopping_state(s, Wrenchd(-friction)) == c.stopping_state(s));
+  }
+}
+
+TEST_CASE("disturbance observer validation names the field", "[practical][observer]") {
+  PracticalDynamicParamsd p = distinct_params();
+  for (const double bad : {-0.1, std::nan(""), std::numeric_limits<double>::infinity()}) {
+    p.disturbance_bandwidth = bad;
+    CHECK_THROWS_WITH(PracticalDynamicControllerd(p),
+                      Catch::Contains("PracticalDynamicParams::disturbance_bandwidth"));
+  }
+  p.disturbance_bandwidth = 0;
+  CHECK_NOTHROW(PracticalDynamicControllerd(p));
+  CHECK(PracticalDynamicParamsd{}.disturbance_bandwidth == 0.0);  // off by default
+}
+
+TEST_CASE("disturbance observer loop state resets with the loop and survives goal updates",
+          "[practical][observer]") {
+  const PracticalDynamicParamsd p = distinct_params();
+  ControlLoop<PracticalDynamicControllerd> loop(p);
+  const PracticalDynamicControllerd c(p);
+  const DynamicStated s0(1, 0.2, 0.1, 0, 0), s1(1, 0.2, 0.1, 0.01, -0.02);
+  const auto first = loop.update(0, s0);
+  CHECK(loop.disturbance().primed);
+  CHECK(loop.disturbance().wrench == Wrenchd::Zero());  // nothing measured yet
+  CHECK(loop.disturbance().command == first.command);
+  const auto second = loop.update(0.01, s1);
+  // The loop's estimate is the controller's observe() over the 0.01 s since the first update.
+  DisturbanceEstimated e;
+  e = c.observe(e, s0, 0);
+  e.command = first.command;
+  e = c.observe(e, s1, 0.01);
+  CHECK(loop.disturbance().wrench == e.wrench);
+  CHECK(loop.disturbance().wrench != Wrenchd::Zero());
+  const auto reference = c.reference(s1, first.law);
+  CHECK(second.command == c.track(s1, reference.input, e.wrench));
+  loop.update(0.01, s1);  // the same stamp again: no time has passed
+  CHECK(loop.disturbance().wrench == e.wrench);
+  CHECK(loop.update_goal(Posed(0.001, 0, 0)) == GoalUpdate::kUpdated);
+  CHECK(loop.disturbance().wrench == e.wrench);
+  loop.reset();
+  CHECK(loop.disturbance().wrench == Wrenchd::Zero());
+  CHECK(!loop.disturbance().primed);
+}
+
+TEST_CASE("disturbance observer settles sooner against drag the model lacks",
+          "[practical][observer]") {
+  // Linear drag (5 N s/m, 1.5 N m s/rad: proportional tracking's steady lag is d / (m b + d),
+  // 4 % in v and 24 % in ω) slows the proportional robot down along much the same path (the
+  // practical mode's scaling keeps the path); the observer removes most of that lag, and the
+  // robot ends at the goal.
+  const PracticalDynamicParamsd p = distinct_params();
+  PracticalDynamicParamsd proportional = p;
+  proportional.disturbance_bandwidth = 0;
+  DragModel ideal, drag;
+  ideal.model = drag.model = DynamicModeld(p.model);
+  drag.force = 5;
+  drag.torque = 1.5;
+  SampledSimulationOptionsd options;
+  options.duration = 25;
+  const auto exact = [](double, const DynamicStated& s) { return s; };
+  const auto path = [&](const DragModel& plant, const PracticalDynamicParamsd& params,
+                        const DynamicStated& start) {
+    ControlLoop<PracticalDynamicControllerd> loop(params);
+    std::vector<Posed> poses;
+    const DynamicStated end = run_sampled(
+        plant, loop, start, options, exact, detail::IdealActuator{},
+        [&poses](const auto& record) { poses.push_back(record.state.template head<3>()); });
+    poses.push_back(end.head<3>());
+    return poses;
+  };
+  // The time from which the robot stays within 1 cm and 1° of the goal.
+  const auto settle_time = [&options](const std::vector<Posed>& poses) {
+    std::size_t k = poses.size();
+    while (k > 0 && std::hypot(poses[k - 1][0], poses[k - 1][1]) < 0.01 &&
+           std::abs(poses[k - 1][2]) < test_support::kDegree) {
+      --k;
+    }
+    return static_cast<double>(k) * options.control_period;
+  };
+  for (const DynamicStated& start :
+       {DynamicStated(1.5, 0.4, 0.3, 0, 0), DynamicStated(-0.8, -1.1, -2.0, 0, 0),
+        DynamicStated(0, 0.3, 0, 0, 0), DynamicStated(2.5, -1.5, 2.8, 0, 0)}) {
+    const auto planned = path(ideal, p, start);
+    const auto observed = path(drag, p, start);
+    const auto lagging = path(drag, proportional, start);
+    // Proportional tracking settles 17-30 % later than on the frictionless robot here, the
+    // observer 2-14 %: it gains back at least a quarter second on each start.
+    CHECK(settle_time(observed) + 0.25 < settle_time(lagging));
+    CHECK(settle_time(planned) < settle_time(lagging));
+    CHECK(std::hypot(observed.back()[0], observed.back()[1]) < 1e-3);
+    CHECK(std::abs(observed.back()[2]) < 0.1 * test_support::kDegree);
+  }
+}
