@@ -300,3 +300,24 @@ TEST_CASE("disturbance observer settles sooner against drag the model lacks",
     CHECK(std::abs(observed.back()[2]) < 0.1 * test_support::kDegree);
   }
 }
+
+TEST_CASE("goal latch needs the measurement within tolerance as well as the braked rest",
+          "[practical][observer][latch]") {
+  // Reversing onto the goal at 2 cm/s from 1.2 cm: the model's brake (v / b_v = 2.2 mm) would
+  // rest at 0.98 cm, inside the 1 cm tolerance, but the robot itself is outside; a brake
+  // stronger than the model's (friction) would stop it there. It latches once it is inside too.
+  ControlLoopParamsd lp;
+  lp.stop_at_goal = true;
+  lp.tolerance.position = 0.01;
+  lp.tolerance.speed = 0.05;
+  lp.tolerance.turn_rate = 0.05;
+  ControlLoop<PracticalDynamicControllerd> loop(distinct_params(), lp);
+  const PracticalDynamicControllerd c(distinct_params());
+  const DynamicStated outside(0.012, 0, 0, -0.02, 0);
+  REQUIRE(std::abs(c.stopping_state(outside)[0] - (0.012 - 0.02 / 9)) < 1e-12);
+  CHECK(loop.update(0, outside).status == LoopStatus::kRunning);
+  CHECK(!loop.goal_reached());
+  const DynamicStated inside(0.0099, 0, 0, -0.02, 0);
+  CHECK(loop.update(0.01, inside).status == LoopStatus::kGoalReached);
+  CHECK(loop.goal_reached());
+}

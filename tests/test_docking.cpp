@@ -119,6 +119,18 @@ TEST_CASE("the second leg's lead point comes in at the insertion rate then the c
   }
   CHECK(reached_lead);
   CHECK(loop.lead() > 0);
+  // a dock seen beyond the loop's jump bound sends the robot back to the first leg: no lead
+  ControlLoopParamsd jumpy = docking_loop_params();
+  jumpy.goal_jump_distance = 0.2;
+  d.contact_speed = 0.05;
+  KinematicDocking moved(kinematic_params(), jumpy, d);
+  moved.perceive(Posed(0, 0, 0), 0.01, 0.01, 0);
+  moved.update(0, Posed(-0.5, 0, 0));
+  REQUIRE(moved.phase() == DockingPhase::kInsertion);
+  REQUIRE(moved.lead() > 0);
+  REQUIRE(moved.perceive(Posed(1, 0, 0), 0.01, 0.01, 0.02) == GoalUpdate::kRestarted);
+  CHECK(moved.phase() == DockingPhase::kApproach);
+  CHECK(moved.lead() == 0);
   // with no contact speed of its own the goal is the docked pose from the start of the leg
   d.contact_speed = std::numeric_limits<double>::infinity();
   KinematicDocking direct(kinematic_params(), docking_loop_params(), d);

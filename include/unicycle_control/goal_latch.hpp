@@ -99,14 +99,15 @@ class GoalLatch {
   /// @return whether the goal is reached (latched).
   bool update(const State& relative) noexcept { return update(relative, true); }
 
-  /// @brief As update(relative), latching only where @p also holds as well (ControlLoop: the
-  /// measurement itself within the tolerance, beside where braking would bring it).
+  /// @brief As update(relative), with @p also required as well for the state to count as
+  /// within (and to latch): ControlLoop's "the measurement itself within the tolerance", beside
+  /// where braking would bring it.
   bool update(const State& relative, bool also) noexcept {
     window_[static_cast<std::size_t>(next_)] = relative;
     next_ = (next_ + 1) % settle_updates_;
     if (count_ < settle_updates_) ++count_;
-    within_ = tolerance_.contains(relative);
-    if (!latched_ && within_ && also) {
+    within_ = also && tolerance_.contains(relative);
+    if (!latched_ && within_) {
       State mean = State::Zero();
       for (int i = 0; i < count_; ++i) mean += window_[static_cast<std::size_t>(i)];
       mean /= Scalar(count_);
