@@ -275,6 +275,14 @@ TEST_CASE("tuner raises the noise floor by the mean square stability rule", "[pa
                     Catch::Contains("KinematicRobot::position_noise = 0.0625"));
   dynamic.position_noise = -0.001;
   CHECK_THROWS_WITH(tune_practical(dynamic), Catch::Contains("DynamicRobot::position_noise"));
+  // the robots' own validate() refuses it (not only the tuner's range check), with the reason
+  KinematicRobotd negative;
+  negative.position_noise = -0.001;
+  CHECK_THROWS_WITH(
+      negative.validate(),
+      Catch::Contains("KinematicRobot::position_noise = -0.001") && Catch::Contains(">= 0"));
+  CHECK_THROWS_WITH(dynamic.validate(), Catch::Contains("DynamicRobot::position_noise = -0.001") &&
+                                            Catch::Contains(">= 0"));
   dynamic.position_noise = 0.0625;  // valid alone, outside the tuner's range
   CHECK_NOTHROW(dynamic.validate());
   CHECK_THROWS_WITH(tune_practical(dynamic),
