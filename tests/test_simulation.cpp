@@ -159,4 +159,12 @@ TEST_CASE("run continuous hands simulate's records to an observer and keeps none
   CHECK_THROWS_WITH(
       run_continuous(model, controller, start, options, [](const auto&) {}),
       Catch::Contains("SimulationOptions::dt") && Catch::Contains("9000000000000000 allowed"));
+  // Invalid options are refused by name before anything runs, the duration as well as the step.
+  options.dt = 1e-3;
+  options.duration = -1;
+  int observed = 0;
+  CHECK_THROWS_WITH(
+      run_continuous(model, controller, start, options, [&observed](const auto&) { ++observed; }),
+      Catch::Contains("SimulationOptions::duration = -1"));
+  CHECK(observed == 0);
 }
