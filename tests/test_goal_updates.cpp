@@ -290,6 +290,14 @@ TEST_CASE("static pose filter is the inverse-variance mean", "[pose-filter]") {
   CHECK(filter.heading_sigma() == Approx(1 / std::sqrt(wt)).epsilon(1e-14));
   filter.reset();
   CHECK_FALSE(filter.has_estimate());
+  // forgotten: no weight left, σ back to +inf and the estimate to zero
+  CHECK(filter.position_sigma() == std::numeric_limits<double>::infinity());
+  CHECK(filter.heading_sigma() == std::numeric_limits<double>::infinity());
+  CHECK(filter.estimate() == Posed::Zero());
+  // and the next measurement starts it afresh, its own σ the estimate's
+  filter.update(Posed(0.3, -0.1, 0.2), 0.02, 0.05);
+  CHECK(filter.position_sigma() == Approx(0.02).epsilon(1e-14));
+  CHECK(filter.heading_sigma() == Approx(0.05).epsilon(1e-14));
 }
 
 TEST_CASE("static pose filter averages headings across pi without a 2 pi jump", "[pose-filter]") {
