@@ -221,6 +221,19 @@ TEST_CASE("safety brake passes a pose command and scales a channel by its respon
   brake.reset();
   s << 0, 0, 0, 1.3, -1.2;
   CHECK(brake.apply(s, Wrenchd(-4, 4)) == Wrenchd(-4, 4));
+  // From rest the rule is the same both ways: halved whether the speed grew to + or -, then
+  // released if it keeps growing with that sign.
+  for (const double sign : {1.0, -1.0}) {
+    INFO("sign " << sign);
+    SafetyBraked rest;
+    DynamicStated r;
+    r << 0, 0, 0, 0.0, 0.0;
+    CHECK(rest.apply(r, Wrenchd(sign * 2, -sign * 2)) == Wrenchd(sign * 2, -sign * 2));
+    r << 0, 0, 0, sign * 0.1, -sign * 0.1;
+    CHECK(rest.apply(r, Wrenchd(sign * 2, -sign * 2)) == Wrenchd(sign * 1, -sign * 1));
+    r << 0, 0, 0, sign * 0.2, -sign * 0.2;
+    CHECK(rest.apply(r, Wrenchd(sign * 2, -sign * 2)) == Wrenchd(0, 0));
+  }
 }
 
 TEST_CASE("control loop runs its parts in order the same as each alone", "[parts]") {

@@ -190,16 +190,13 @@ PracticalDynamicParams<Scalar> tune_practical(const DynamicRobot<Scalar>& robot)
                                detail::format_value(robot.model.inertia) + ")");
   }
   PracticalDynamicParams<Scalar> p;  // β: the default
-  KinematicRobot<Scalar> reference;
-  reference.max_speed = robot.max_speed;
-  reference.max_turn_rate = robot.max_turn_rate;
-  reference.control_period = robot.control_period;
-  reference.position_noise = robot.position_noise;
   // The reference's gains for the speeds the robot reaches at its accelerations in a
   // rest-to-rest turn of π rad and run of π m, √(π N/I) and √(π F/m), where those are below the
   // speeds it keeps to: a reference tuned to a turn rate the torque cannot reach in a manoeuvre
   // is tracked with a lag that oscillates about the goal (section 10, "Tuning").
-  KinematicRobot<Scalar> reachable = reference;
+  KinematicRobot<Scalar> reachable;
+  reachable.control_period = robot.control_period;
+  reachable.position_noise = robot.position_noise;
   reachable.max_turn_rate =
       min(robot.max_turn_rate, sqrt(Scalar(EIGEN_PI) * robot.max_torque / robot.model.inertia));
   reachable.max_speed =

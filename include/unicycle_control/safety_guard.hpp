@@ -91,8 +91,9 @@ class SafetyMonitor {
 /// A channel whose |v| (or |ω|) grew since the last braking update while braked is wrong: if
 /// the speed kept its sign the channel pushes the wrong way (reversed wiring, a sign error) and
 /// is released (gain 0, the robot coasts on it); if the sign flipped the brake overshot (a model
-/// or gain too large) and its gain is halved. So after a trip no channel adds energy for more
-/// than one control period. On a pose-only state it passes the command through.
+/// or gain too large) and its gain is halved; a growth from rest, either way, is halved too
+/// (and released the next period if it keeps its sign). So after a trip no channel adds energy for
+/// more than one control period. On a pose-only state it passes the command through.
 template <typename Scalar>
 class SafetyBrake {
  public:
@@ -111,7 +112,9 @@ class SafetyBrake {
                                               measured[state_index::kOmega]);
       for (int i = 0; i < 2; ++i) {
         if (braking_ && last_command_[i] != Scalar(0) && abs(speed[i]) > abs(last_speed_[i])) {
-          const bool same_sign = (speed[i] > Scalar(0)) == (last_speed_[i] > Scalar(0));
+          // From rest (last speed exactly 0) neither case is known, whichever way it grew: halve
+          // it, and the next period, with a signed last speed, tells which it is.
+          const bool same_sign = speed[i] * last_speed_[i] > Scalar(0);
           gain_[i] = same_sign ? Scalar(0) : gain_[i] / Scalar(2);
         }
         command[i] *= gain_[i];
