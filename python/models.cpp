@@ -179,20 +179,25 @@ void bind_models(py::module_& m) {
   m.def(
       "tune_practical", [](const DynamicRobotd& robot) { return tune_practical(robot); },
       py::arg("robot"), "PracticalDynamicParams for a force-driven robot.");
-  py::class_<ChannelFitd>(m, "ChannelFit",
-                          "One channel's fit: m dv/dt = F - d v (or I dw/dt = N - d w).")
+  py::class_<ChannelFitd>(
+      m, "ChannelFit",
+      "One channel's fit: m dv/dt = F - d v - c sgn(v) (or I dw/dt = N - d w - c sgn(w)).")
       .def_readonly("inertia", &ChannelFitd::inertia, "m [kg] or I [kg m^2]")
       .def_readonly("drag", &ChannelFitd::drag, "d [N s/m] or [N m s/rad]")
+      .def_readonly("coulomb", &ChannelFitd::coulomb, "c [N] or [N m]: friction c sgn(v)")
       .def_readonly("residual", &ChannelFitd::residual,
                     "RMS of the fit's error in the speed's step [m/s or rad/s]")
       .def("__repr__", [](const ChannelFitd& f) {
         return "ChannelFit(inertia=" + py::repr(py::float_(f.inertia)).cast<std::string>() +
                ", drag=" + py::repr(py::float_(f.drag)).cast<std::string>() +
+               ", coulomb=" + py::repr(py::float_(f.coulomb)).cast<std::string>() +
                ", residual=" + py::repr(py::float_(f.residual)).cast<std::string>() + ")";
       });
   py::class_<DynamicsFitd>(m, "DynamicsFit", "What identify_dynamics() returns.")
-      .def_readonly("linear", &DynamicsFitd::linear, "m, the linear drag and the residual in v")
-      .def_readonly("angular", &DynamicsFitd::angular, "I, the angular drag and the residual in w")
+      .def_readonly("linear", &DynamicsFitd::linear,
+                    "m, the linear friction (viscous, Coulomb) and the residual in v")
+      .def_readonly("angular", &DynamicsFitd::angular,
+                    "I, the angular friction (viscous, Coulomb) and the residual in w")
       .def("model", &DynamicsFitd::model, "m and I as DynamicModelParams (for DynamicRobot.model)")
       .def("__repr__", [](const DynamicsFitd& f) {
         return "DynamicsFit(linear=" + py::repr(py::cast(f.linear)).cast<std::string>() +
@@ -211,7 +216,8 @@ void bind_models(py::module_& m) {
         return identify_dynamics(record);
       },
       py::arg("time"), py::arg("force"), py::arg("torque"), py::arg("speed"), py::arg("turn_rate"),
-      "m, I and the linear drags by least squares from a recorded excitation: at each sample "
+      "m, I and the friction (viscous and Coulomb) by least squares from a recorded excitation: at "
+      "each sample "
       "time [s] the F [N] and N [N m] applied until the next sample and the measured v [m/s] "
       "and omega [rad/s] (1-D arrays of one length >= 3, time increasing). Raises "
       "InvalidParameter naming the field for a record it cannot fit.");

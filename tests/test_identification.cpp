@@ -18,6 +18,7 @@ namespace {
 // The plant's true values, all different from each other.
 struct Plant {
   double mass = 14.0, linear_drag = 0.6, inertia = 0.79, angular_drag = 0.3;
+  double linear_coulomb = 0, angular_coulomb = 0;  // [N], [N m]
 };
 
 // One channel's exact step: inertia · ẋ = u − drag · x over dt with u held.
@@ -25,6 +26,20 @@ double exact_step(double x, double u, double inertia, double drag, double dt) {
   if (drag == 0) return x + u * dt / inertia;
   const double rest = u / drag;
   return rest + (x - rest) * std::exp(-drag / inertia * dt);
+}
+
+// With Coulomb friction c sgn(x) as well: exact steps of 1/200 of dt with the sign held, a step
+// that would cross zero stopping there, held at rest while |u| <= c (stiction).
+double coulomb_step(double x, double u, double inertia, double drag, double coulomb, double dt) {
+  if (coulomb == 0) return exact_step(x, u, inertia, drag, dt);
+  const int n = 200;
+  for (int i = 0; i < n; ++i) {
+    const double direction = x != 0 ? (x > 0 ? 1.0 : -1.0) : (u > 0 ? 1.0 : -1.0);
+    if (x == 0 && std::abs(u) <= coulomb) continue;
+    const double next = exact_step(x, u - coulomb * direction, inertia, drag, dt / n);
+    x = x != 0 && next * x < 0 ? 0 : next;
+  }
+  return x;
 }
 
 struct RecordOptions {
@@ -61,8 +76,8 @@ ExcitationRecordd record(const Plant& plant, const RecordOptions& o) {
     r.speed[k] = v + o.speed_noise * normal(gen);
     r.turn_rate[k] = w + o.turn_noise * normal(gen);
     const double dt = o.period * (1 + o.jitter * unit(gen));
-    v = exact_step(v, force, plant.mass, plant.linear_drag, dt);
-    w = exact_step(w, torque, plant.inertia, plant.angular_drag, dt);
+    v = coulomb_step(v, force, plant.mass, plant.linear_drag, plant.linear_coulomb, dt);
+    w = coulomb_step(w, torque, plant.inertia, plant.angular_drag, plant.angular_coulomb, dt);
     t += dt;
   }
   return r;
@@ -73,6 +88,8 @@ void require_recovers(const DynamicsFitd& fit, const Plant& plant, double rel, d
   CHECK(fit.angular.inertia == Approx(plant.inertia).epsilon(rel).margin(0));
   CHECK(fit.linear.drag == Approx(plant.linear_drag).epsilon(0).margin(drag_abs));
   CHECK(fit.angular.drag == Approx(plant.angular_drag).epsilon(0).margin(drag_abs));
+  CHECK(fit.linear.coulomb == Approx(plant.linear_coulomb).epsilon(0).margin(drag_abs));
+  CHECK(fit.angular.coulomb == Approx(plant.angular_coulomb).epsilon(0).margin(drag_abs));
 }
 
 std::string field_of(const ExcitationRecordd& r) {
@@ -95,6 +112,18 @@ TEST_CASE("identify dynamics recovers m I and the drags from an exact plant") {
   CHECK(fit.angular.residual < 1e-6);
   CHECK(fit.model().mass == fit.linear.inertia);
   CHECK(fit.model().inertia == fit.angular.inertia);
+}
+
+TEST_CASE("identify dynamics separates coulomb friction from viscous drag") {
+  // A caster or a gearbox: friction of constant size against the motion, besides the drag.
+  // Only the intervals in which the speed reverses or sticks break the model: they are few.
+  Plant plant;
+  plant.linear_coulomb = 1.5;
+  plant.angular_coulomb = 0.2;
+  const DynamicsFitd fit = identify_dynamics(record(plant, {}));
+  require_recovers(fit, plant, 2e-3, 0.02);
+  CHECK(fit.linear.residual < 1e-3);
+  CHECK(fit.angular.residual < 1e-3);
 }
 
 TEST_CASE("identify dynamics takes unequal sample intervals") {

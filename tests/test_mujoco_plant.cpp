@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <vector>
 
 #include "mujoco/mujoco_plant.hpp"
 #include "unicycle_control/control_loop.hpp"
@@ -117,11 +118,37 @@ TEST_CASE("identification on the mujoco plant gives the rolling robot's mass and
       inertia += j * (half_track / r) * (half_track / r);
     }
   }
+  // The same from MuJoCo's own mass matrix M at rest: the rolling motion's (v, omega) map J to
+  // the joints' velocities (the free joint's linear part along x, its angular part about z, each
+  // wheel at (v -+ omega b / 2) / r), the effective values J^T M J.
+  mjData* data = mj_makeData(m);
+  mj_forward(m, data);
+  std::vector<double> full(static_cast<std::size_t>(m->nv * m->nv));
+  mj_fullM(m, full.data(), data->qM);
+  std::vector<double> jv(static_cast<std::size_t>(m->nv)), jw(jv.size());
+  jv[static_cast<std::size_t>(model().base_dof())] = 1;
+  jw[static_cast<std::size_t>(model().base_dof() + 5)] = 1;
+  const auto left = static_cast<std::size_t>(model().left_dof());
+  const auto right = static_cast<std::size_t>(model().right_dof());
+  jv[left] = jv[right] = 1 / r;
+  jw[left] = -half_track / r;
+  jw[right] = half_track / r;
+  const auto quadratic = [&](const std::vector<double>& a, const std::vector<double>& b) {
+    double sum = 0;
+    for (std::size_t i = 0; i < a.size(); ++i)
+      for (std::size_t j = 0; j < b.size(); ++j) sum += a[i] * full[i * a.size() + j] * b[j];
+    return sum;
+  };
+  CHECK(quadratic(jv, jv) == Approx(mass).epsilon(1e-9));
+  CHECK(quadratic(jw, jw) == Approx(inertia).epsilon(1e-9));
+  CHECK(quadratic(jv, jw) == Approx(0).margin(1e-9));
+  mj_deleteData(data);
   const DynamicsFitd fit =
       identify_dynamics(studies::mujoco::excite(model(), 1.0, 2.0, 30, 0.01, 1));
   CHECK(fit.linear.inertia == Approx(mass).epsilon(0.03));
-  // The caster's side friction while turning reads as inertia and drag: looser.
-  CHECK(fit.angular.inertia == Approx(inertia).epsilon(0.1));
+  // The wheels' scrub and the caster's side friction while turning depend on v and omega
+  // together: what the Coulomb term does not take reads partly as inertia, so looser (4 %).
+  CHECK(fit.angular.inertia == Approx(inertia).epsilon(0.05));
   CHECK(fit.linear.drag > 0);  // the caster's friction
   CHECK(fit.linear.residual < 0.01);
   CHECK(fit.angular.residual < 0.02);

@@ -1,14 +1,18 @@
 /// @file
-/// @brief The dynamic model's m, I and linear drag from a recorded excitation, by least
-/// squares: what a user runs on a robot before tune_practical() asks for m and I.
+/// @brief The dynamic model's m, I and friction (viscous and Coulomb) from a recorded
+/// excitation, by least squares: what a user runs on a robot before tune_practical() asks for m
+/// and I.
 ///
-/// Each channel is the dynamic unicycle (1b) with linear drag, m v̇ = F − d_v v and
-/// I ω̇ = N − d_ω ω, the command held between samples (as a control loop holds it). Integrated
-/// over one sample interval [t_k, t_k+1] it is linear in (1/m, d_v/m):
-///   v_k+1 − v_k = (1/m) F_k Δt − (d_v/m) ½ (v_k + v_k+1) Δt,
+/// Each channel is the dynamic unicycle (1b) with viscous and Coulomb friction,
+/// m v̇ = F − d_v v − c_v sgn(v) and I ω̇ = N − d_ω ω − c_ω sgn(ω), the command held between
+/// samples (as a control loop holds it). Integrated over one sample interval [t_k, t_k+1] it is
+/// linear in (1/m, d_v/m, c_v/m):
+///   v_k+1 − v_k = (1/m) F_k Δt − (d_v/m) v̄ Δt − (c_v/m) sgn(v̄) Δt,  v̄ = ½ (v_k + v_k+1),
 /// the integral of v by the trapezoid (exact to O((d_v/m Δt)²) relative; no derivative of a
-/// noisy measurement is taken, and the intervals need not be equal). The residual is what the
-/// fit leaves of v_k+1 − v_k: about √2 times the speed measurement's noise when the model fits.
+/// noisy measurement is taken, and the intervals need not be equal). The Coulomb term is what a
+/// caster, a gearbox or wheel scrub adds; left out, it is read partly as inertia. Only the
+/// intervals where the speed reverses or sticks break the model. The residual is what the fit
+/// leaves of v_k+1 − v_k: about √2 times the speed measurement's noise when the model fits.
 #pragma once
 
 #include <Eigen/Dense>
@@ -71,19 +75,20 @@ struct ExcitationRecord {
   }
 };
 
-/// @brief One channel's fit: m v̇ = F − d v (or I ω̇ = N − d ω).
+/// @brief One channel's fit: m v̇ = F − d v − c sgn(v) (or I ω̇ = N − d ω − c sgn(ω)).
 template <typename Scalar>
 struct ChannelFit {
   Scalar inertia = Scalar(0);   ///< m [kg] or I [kg m²]
   Scalar drag = Scalar(0);      ///< d [N s/m] or [N m s/rad]: may come out < 0 (a poor record)
+  Scalar coulomb = Scalar(0);   ///< c [N] or [N m]: friction c sign(v)
   Scalar residual = Scalar(0);  ///< RMS of the fit's error in the speed's step [m/s or rad/s]
 };
 
 /// @brief The result of identify_dynamics(): both channels, and m and I as the model's.
 template <typename Scalar>
 struct DynamicsFit {
-  ChannelFit<Scalar> linear;   ///< m, d_v and the residual in v
-  ChannelFit<Scalar> angular;  ///< I, d_ω and the residual in ω
+  ChannelFit<Scalar> linear;   ///< m, d_v, c_v and the residual in v
+  ChannelFit<Scalar> angular;  ///< I, d_ω, c_ω and the residual in ω
   /// @brief m and I as DynamicModelParams, for tune_practical() or a controller.
   DynamicModelParams<Scalar> model() const {
     DynamicModelParams<Scalar> params;
@@ -95,7 +100,8 @@ struct DynamicsFit {
 
 namespace detail {
 
-// Least squares of Δv = a F Δt − b v̄ Δt over the record's intervals; m = 1 / a, d = b / a.
+// Least squares of Δv = a F Δt − b v̄ Δt − e sgn(v̄) Δt over the record's intervals; m = 1 / a,
+// d = b / a, c = e / a. Columns scaled to unit norm: F Δt and v Δt differ by orders of magnitude.
 template <typename Scalar>
 ChannelFit<Scalar> fit_channel(const typename ExcitationRecord<Scalar>::Vector& time,
                                const typename ExcitationRecord<Scalar>::Vector& input,
@@ -103,28 +109,29 @@ ChannelFit<Scalar> fit_channel(const typename ExcitationRecord<Scalar>::Vector& 
                                const char* input_field) {
   using std::sqrt;
   const Eigen::Index intervals = time.size() - 1;
-  Eigen::Matrix<Scalar, Eigen::Dynamic, 2> regressors(intervals, 2);
+  Eigen::Matrix<Scalar, Eigen::Dynamic, 3> regressors(intervals, 3);
   Eigen::Matrix<Scalar, Eigen::Dynamic, 1> steps(intervals);
   for (Eigen::Index k = 0; k < intervals; ++k) {
     const Scalar dt = time[k + 1] - time[k];
+    const Scalar mean = (speed[k] + speed[k + 1]) / Scalar(2);
     regressors(k, 0) = input[k] * dt;
-    regressors(k, 1) = -(speed[k] + speed[k + 1]) * dt / Scalar(2);
+    regressors(k, 1) = -mean * dt;
+    regressors(k, 2) = -(mean > Scalar(0) ? dt : mean < Scalar(0) ? -dt : Scalar(0));
     steps[k] = speed[k + 1] - speed[k];
   }
-  // Columns scaled to unit norm: F Δt and v Δt differ by orders of magnitude.
-  Eigen::Matrix<Scalar, 2, 1> scale;
-  for (int j = 0; j < 2; ++j) {
+  Eigen::Matrix<Scalar, 3, 1> scale;
+  for (int j = 0; j < 3; ++j) {
     const Scalar norm = regressors.col(j).norm();
     scale[j] = norm > Scalar(0) ? Scalar(1) / norm : Scalar(1);
   }
-  const Eigen::Matrix<Scalar, Eigen::Dynamic, 2> scaled = regressors * scale.asDiagonal();
-  const Eigen::ColPivHouseholderQR<Eigen::Matrix<Scalar, Eigen::Dynamic, 2>> qr(scaled);
-  if (qr.rank() < 2) {
+  const Eigen::Matrix<Scalar, Eigen::Dynamic, 3> scaled = regressors * scale.asDiagonal();
+  const Eigen::ColPivHouseholderQR<Eigen::Matrix<Scalar, Eigen::Dynamic, 3>> qr(scaled);
+  if (qr.rank() < 3) {
     throw InvalidParameter(input_field, "(the record)",
                            "does not excite the channel: the command and the speed it "
                            "produces must vary independently");
   }
-  const Eigen::Matrix<Scalar, 2, 1> theta = scale.cwiseProduct(qr.solve(steps));
+  const Eigen::Matrix<Scalar, 3, 1> theta = scale.cwiseProduct(qr.solve(steps));
   if (!(theta[0] > Scalar(0))) {
     throw InvalidParameter(input_field, "(the record)",
                            "gives a non-positive inertia (1 / inertia = " + format_value(theta[0]) +
@@ -133,14 +140,15 @@ ChannelFit<Scalar> fit_channel(const typename ExcitationRecord<Scalar>::Vector& 
   ChannelFit<Scalar> fit;
   fit.inertia = Scalar(1) / theta[0];
   fit.drag = theta[1] / theta[0];
+  fit.coulomb = theta[2] / theta[0];
   fit.residual = sqrt((steps - regressors * theta).squaredNorm() / Scalar(intervals));
   return fit;
 }
 
 }  // namespace detail
 
-/// @brief m, I and the linear drags of a robot from @p record, by least squares per channel
-/// (the file's comment: the model, the integral form, the residual).
+/// @brief m, I and the friction (viscous and Coulomb) of a robot from @p record, by least squares
+/// per channel (the file's comment: the model, the integral form, the residual).
 /// @param record the excitation: commands that vary (steps, a chirp) and the measured speeds
 /// @throws InvalidParameter if the record is invalid (ExcitationRecord::validate()), a channel
 /// is not excited (its command constant, say, or zero throughout), or a fit gives m or I ≤ 0.

@@ -130,6 +130,8 @@ def test_identify_dynamics_recovers_the_plant():
     assert fit.linear.drag == pytest.approx(0.6, rel=1e-5)
     assert fit.angular.inertia == pytest.approx(0.79, rel=1e-5)
     assert fit.angular.drag == pytest.approx(0.3, rel=1e-5)
+    assert abs(fit.linear.coulomb) < 1e-5 and abs(fit.angular.coulomb) < 1e-5  # none in the plant
+    assert "coulomb=" in repr(fit.linear)
     assert fit.model().mass == fit.linear.inertia and fit.model().inertia == fit.angular.inertia
     assert repr(fit).startswith("DynamicsFit(linear=ChannelFit(inertia=14.0")
     robot = uc.DynamicRobot(model=fit.model(), max_force=30.0, max_torque=4.0)
