@@ -12,6 +12,7 @@
 #include <memory>
 #include <optional>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <thread>
 #include <tuple>
@@ -234,30 +235,15 @@ Options parse(int argc, char** argv) {
   if (plant != "model") {
 #ifdef UNICYCLE_CONTROL_STUDIES_MUJOCO
     if (!force) cli::fail("--plant " + plant + ": needs --robot dynamic");
-    std::string file = UNICYCLE_CONTROL_STUDIES_MJCF;
-    if (plant.rfind("mujoco:", 0) == 0) {
-      file = plant.substr(7);
-    } else if (plant != "mujoco") {
-      cli::fail("--plant: model, mujoco or mujoco:FILE.xml, got " + plant);
+    std::string file;
+    try {
+      file = studies::mujoco::plant_file(plant, UNICYCLE_CONTROL_STUDIES_MJCF);
+    } catch (const std::invalid_argument& e) {
+      cli::fail(e.what());
     }
-    const auto factory = std::make_shared<studies::mujoco::Factory>(file);
-    const studies::mujoco::Model& model = factory->model();
-    if (!limits) {
-      o.robot.limit_a = model.max_force();
-      o.robot.limit_b = model.max_torque();
-    }
-    if (app.count("--mass") == 0 || app.count("--inertia") == 0) {
-      // As a user would: a 30 s excitation on the robot, m and I (and drag) by least squares.
-      const uc::DynamicsFitd fit = uc::identify_dynamics(studies::mujoco::excite(
-          model, o.robot.speed_cap, o.robot.turn_cap, 30, 1 / o.robot.rate, 1));
-      if (app.count("--mass") == 0) o.robot.mass = fit.linear.inertia;
-      if (app.count("--inertia") == 0) o.robot.inertia = fit.angular.inertia;
-      std::printf(
-          "identified on %s: m %.4g kg (drag %.3g N s/m, residual %.2g m/s), I %.4g kg m^2 "
-          "(drag %.3g N m s/rad, residual %.2g rad/s)\n",
-          file.c_str(), fit.linear.inertia, fit.linear.drag, fit.linear.residual,
-          fit.angular.inertia, fit.angular.drag, fit.angular.residual);
-    }
+    const auto factory =
+        studies::mujoco::configure(file, o.robot, limits.has_value(), app.count("--mass") > 0,
+                                   app.count("--inertia") > 0, o.robot.speed_cap, o.robot.turn_cap);
     o.plant = factory;
     o.scenario.plant = o.plant.get();
 #endif

@@ -14,9 +14,11 @@
 #include <fstream>
 #include <limits>
 #include <map>
+#include <memory>
 #include <optional>
 #include <random>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <thread>
 #include <type_traits>
@@ -30,6 +32,9 @@
 #include "core/starts.hpp"
 #include "core/streaming.hpp"
 #include "unicycle_control/unicycle_control.hpp"
+#ifdef UNICYCLE_CONTROL_STUDIES_MUJOCO
+#include "mujoco/mujoco_plant.hpp"
+#endif
 
 namespace uc = unicycle_control;
 
@@ -70,6 +75,10 @@ struct Options {
   double freeze_distance = uc::DockingParamsd{}.freeze_distance;
   std::string summary, csv, paths;
   long path_runs = 0;
+  double observer = 0;  // --observer: the force-driven practical mode's b_d / min(b_v, b_w)
+  // --plant mujoco: the force-driven robots' plant, and the robot it is (limits, identified m, I)
+  std::shared_ptr<const studies::PlantFactory> plant;
+  studies::Robot plant_robot;
 };
 
 // The docking robots: the speeds of opennav_docking's controller (0.25 m/s, 0.75 rad/s); the
@@ -328,11 +337,16 @@ DockOutcome run_loop(const Setup& s, Loop& loop, const uc::Posed& start, long in
   State end;
   double v_end = 0, w_end = 0;
   if constexpr (kForce) {
-    uc::DynamicModelParamsd plant;
-    plant.mass = s.robot.mass;
-    plant.inertia = s.robot.inertia;
-    end = uc::run_sampled(uc::DynamicModeld(plant), loop, initial, options, measure, actuate,
-                          observe);
+    if (s.options->plant != nullptr) {
+      const std::unique_ptr<studies::ExternalPlant> external = s.options->plant->make();
+      end = studies::run_external(*external, loop, start, options, measure, actuate, observe);
+    } else {
+      uc::DynamicModelParamsd plant;
+      plant.mass = s.robot.mass;
+      plant.inertia = s.robot.inertia;
+      end = uc::run_sampled(uc::DynamicModeld(plant), loop, initial, options, measure, actuate,
+                            observe);
+    }
     v_end = end[3];
     w_end = end[4];
   } else {
@@ -515,6 +529,22 @@ Options parse(int argc, char** argv) {
                  "the paths (t, x, y, theta at 10 Hz, to 1 s after docking) of the first runs");
   app.add_option("--path-runs", path_runs, "runs per cell in --paths")
       ->check(cli::whole_number(0, 1000));
+  app.add_option("--observer", o.observer,
+                 "force-driven robots: the practical mode's disturbance observer at b_d = R "
+                 "min(b_v, b_w) (0: off, the default; docs/mujoco.md)")
+      ->check(CLI::Range(0.0, 100.0))
+      ->type_name("R")
+      ->capture_default_str();
+  std::string plant = "model";
+#ifdef UNICYCLE_CONTROL_STUDIES_MUJOCO
+  app.add_option("--plant", plant,
+                 "force-driven robots: model (the dynamic unicycle, RK4) | mujoco (the MuJoCo "
+                 "differential-drive robot, " UNICYCLE_CONTROL_STUDIES_MJCF
+                 ", as the robot dynamic: its F, N limits the wheels', its m and I identified "
+                 "from an excitation run within 1 m/s and 2 rad/s; docking speeds as above) | "
+                 "mujoco:FILE.xml")
+      ->capture_default_str();
+#endif
   cli::parse(app, argc, argv);
   o.samples = static_cast<long>(samples);
   o.seed = static_cast<unsigned long>(seed);
@@ -539,6 +569,24 @@ Options parse(int argc, char** argv) {
     cli::fail(e.what());
   }
   if (!o.paths.empty() && o.path_runs == 0) o.path_runs = 20;
+  if (plant != "model") {
+#ifdef UNICYCLE_CONTROL_STUDIES_MUJOCO
+    for (const auto& r : o.robots)
+      if (r != "dynamic") cli::fail("--plant " + plant + ": needs --robots dynamic, got " + r);
+    std::string file;
+    try {
+      file = studies::mujoco::plant_file(plant, UNICYCLE_CONTROL_STUDIES_MJCF);
+    } catch (const std::invalid_argument& e) {
+      cli::fail(e.what());
+    }
+    o.plant_robot = robot_named("dynamic", o.rate);
+    // Identified as the robot's own (its full speeds), not only the docking speeds.
+    o.plant = studies::mujoco::configure(file, o.plant_robot, false, false, false, 1.0, 2.0);
+    std::printf("the MuJoCo robot: m %.4g kg, I %.4g kg m^2, |F| <= %.3g N, |N| <= %.3g N m\n",
+                o.plant_robot.mass, o.plant_robot.inertia, o.plant_robot.limit_a,
+                o.plant_robot.limit_b);
+#endif
+  }
   return o;
 }
 
@@ -575,8 +623,9 @@ int main(int argc, char** argv) {
     for (const std::string& direction : o.directions) {
       for (const Perception& perception : o.perceptions) {
         for (const std::string& controller : o.controllers) {
-          Setup s{&o, robot_named(robot_name, o.rate), perception, direction == "backward",
-                  controller};
+          studies::Robot robot = o.plant ? o.plant_robot : robot_named(robot_name, o.rate);
+          robot.observer_ratio = o.observer;
+          Setup s{&o, robot, perception, direction == "backward", controller};
           std::vector<DockOutcome> results(static_cast<std::size_t>(o.samples));
           std::vector<std::vector<std::array<double, 4>>> traces(
               static_cast<std::size_t>(std::min(o.samples, o.path_runs)));

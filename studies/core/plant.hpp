@@ -2,9 +2,12 @@
 // what `compare --plant` runs the force-driven controllers on instead of the dynamic unicycle.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <memory>
 #include <string>
 
+#include "unicycle_control/sampled_simulation.hpp"
 #include "unicycle_control/state.hpp"
 
 namespace studies {
@@ -35,5 +38,27 @@ class PlantFactory {
   virtual std::unique_ptr<ExternalPlant> make() const = 0;
   virtual std::string name() const = 0;
 };
+
+/// run_sampled() on @p plant (reset to @p start before): the same sampling, hooks and records,
+/// the plant stepped over each control period under the held (actuated) command. Returns the
+/// plant's final state.
+template <typename Loop, typename Measure, typename Actuate, typename Observe>
+uc::DynamicStated run_external(ExternalPlant& plant, Loop& loop, const uc::Posed& start,
+                               const uc::SampledSimulationOptionsd& options, Measure&& measure,
+                               Actuate&& actuate, Observe&& observe) {
+  using Input = typename Loop::Input;
+  plant.reset(start);
+  const long updates = std::lround(options.duration / options.control_period);
+  for (long k = 0; k < updates; ++k) {
+    const double t = static_cast<double>(k) * options.control_period;
+    const uc::DynamicStated state = plant.state();
+    const auto out = loop.update(t, measure(t, state));
+    const Input applied = actuate(t, state, out.command);
+    const Input given = plant.step(applied, options.control_period);
+    observe(
+        uc::Record<uc::DynamicStated, Input>{t, state, out.command, given, out.law, out.status});
+  }
+  return plant.state();
+}
 
 }  // namespace studies

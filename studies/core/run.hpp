@@ -99,19 +99,9 @@ Outcome run_start(const Scenario& scenario, const Robot& robot, Loop& loop,
   State end;
   if constexpr (kForce) {
     if (scenario.plant != nullptr) {
-      // The same sampling, hooks and records as run_sampled(), on the external plant.
       const std::unique_ptr<ExternalPlant> external = scenario.plant->make();
-      external->reset(start);
-      const long updates = std::lround(options.duration / options.control_period);
-      for (long k = 0; k < updates; ++k) {
-        const double t = static_cast<double>(k) * options.control_period;
-        const State state = external->state();
-        const auto out = loop.update(t, measure(t, state));
-        const Input applied = actuate(t, state, out.command);
-        const Input given = external->step(applied, options.control_period);
-        observe(uc::Record<State, Input>{t, state, out.command, given, out.law, out.status});
-      }
-      Outcome outcome = recorder.finish(external->state());
+      const State last = run_external(*external, loop, start, options, measure, actuate, observe);
+      Outcome outcome = recorder.finish(last);
       outcome.wheel_slip = external->max_slip();
       outcome.saturated = external->saturated_share();
       return outcome;

@@ -9,12 +9,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <random>
 #include <stdexcept>
 #include <string>
 
 #include "core/plant.hpp"
+#include "core/robot.hpp"
 #include "unicycle_control/differential_drive.hpp"
 #include "unicycle_control/goal_frame.hpp"
 #include "unicycle_control/identification.hpp"
@@ -223,6 +225,43 @@ inline uc::ExcitationRecordd excite(const Model& model, double speed_cap, double
     r.turn_rate[k] = s[uc::state_index::kOmega];
   }
   return r;
+}
+
+/// The MJCF file of a study's --plant value: "" for "model" (the library's dynamic unicycle),
+/// @p default_file for "mujoco", FILE for "mujoco:FILE".
+/// @throws std::invalid_argument for anything else
+inline std::string plant_file(const std::string& plant, const std::string& default_file) {
+  if (plant == "model") return "";
+  if (plant == "mujoco") return default_file;
+  if (plant.rfind("mujoco:", 0) == 0 && plant.size() > 7) return plant.substr(7);
+  throw std::invalid_argument("--plant: model, mujoco or mujoco:FILE.xml, got " + plant);
+}
+
+/// What a study needs of the robot in @p file, as a user would find it: the F, N limits from the
+/// wheels' torque limits (unless @p keep_limits), m and I identified by identify_dynamics() from
+/// a 30 s excite() run at speeds within @p speed_cap, @p turn_cap (unless @p keep_mass,
+/// @p keep_inertia), set in @p robot and printed. Returns the plant factory for its runs.
+inline std::shared_ptr<Factory> configure(const std::string& file, studies::Robot& robot,
+                                          bool keep_limits, bool keep_mass, bool keep_inertia,
+                                          double speed_cap, double turn_cap) {
+  auto factory = std::make_shared<Factory>(file);
+  const Model& model = factory->model();
+  if (!keep_limits) {
+    robot.limit_a = model.max_force();
+    robot.limit_b = model.max_torque();
+  }
+  if (!keep_mass || !keep_inertia) {
+    const uc::DynamicsFitd fit =
+        uc::identify_dynamics(excite(model, speed_cap, turn_cap, 30, 1 / robot.rate, 1));
+    if (!keep_mass) robot.mass = fit.linear.inertia;
+    if (!keep_inertia) robot.inertia = fit.angular.inertia;
+    std::printf(
+        "identified on %s: m %.4g kg (drag %.3g N s/m, Coulomb %.3g N, residual %.2g m/s), "
+        "I %.4g kg m^2 (drag %.3g N m s/rad, Coulomb %.3g N m, residual %.2g rad/s)\n",
+        file.c_str(), fit.linear.inertia, fit.linear.drag, fit.linear.coulomb, fit.linear.residual,
+        fit.angular.inertia, fit.angular.drag, fit.angular.coulomb, fit.angular.residual);
+  }
+  return factory;
 }
 
 }  // namespace studies::mujoco
