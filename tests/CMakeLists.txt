@@ -314,6 +314,11 @@ if(UNICYCLE_CONTROL_BUILD_EXAMPLES AND Python3_FOUND)
         $<TARGET_FILE:compare>)
     set_tests_properties(compare_on_mujoco PROPERTIES
       PASS_REGULAR_EXPRESSION "all mujoco compare checks passed")
+    add_test(NAME dock_on_mujoco
+      COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_mujoco_dock.py
+        $<TARGET_FILE:dock>)
+    set_tests_properties(dock_on_mujoco PROPERTIES
+      PASS_REGULAR_EXPRESSION "all mujoco dock checks passed")
   endif()
 endif()
 
