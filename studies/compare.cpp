@@ -190,6 +190,18 @@ Options parse(int argc, char** argv) {
          "dynamic robot: the controllers' m and I are the robot's times these factors "
          "(default: 1,1)")
       ->type_name("FM,FI");
+  app.add_option_function<std::string>(
+         "--tolerance",
+         [&o](const std::string& text) {
+           const std::vector<double> v = cli::parse_list("--tolerance", text, 2);
+           if (!(v[0] > 0) || !(v[1] > 0))
+             throw CLI::ValidationError("--tolerance", "must be > 0, got " + text);
+           o.robot.stop_position = v[0];
+           o.robot.stop_heading = v[1] * studies::kPi / 180;
+         },
+         "the practical mode's goal tolerance: its loop stops within P [m] and DEG [deg] "
+         "(default 0.01,1; reached is still judged at 1 cm and 1 degree)")
+      ->type_name("P,DEG");
   app.add_option("--observer", o.robot.observer_ratio,
                  "dynamic robot: the practical mode's disturbance observer at b_d = R min(b_v, "
                  "b_w) (0: off, the default; docs/mujoco.md)")
@@ -371,6 +383,10 @@ int compare(const Options& o) {
       std::printf("practical: disturbance observer, b_d = %g min(b_v, b_w)\n",
                   o.robot.observer_ratio);
     }
+  }
+  if (o.robot.stop_position > 0) {
+    std::printf("practical: stops within %g m and %g deg\n", o.robot.stop_position,
+                o.robot.stop_heading * 180 / studies::kPi);
   }
   std::printf("%-14s %8s %7s %7s %6s %9s %9s %8s %9s %10s %7s %7s\n", "controller", "reached",
               "t50", "t90", "/bound", "excursion", "turn rate", "winding", "switches", "final p90",

@@ -144,6 +144,7 @@ def main():
                        (["--starts", "ring"], "--starts"), (["--radius", "2,1"], "--radius"),
                        (["--speeds", "0,1"], "--speeds"), (["--mass", "-1"], "--mass"),
                        (["--inertia", "0"], "--inertia"),
+                       (["--tolerance", "0,1"], "--tolerance"),
                        (["--bogus", "1"], "--bogus")):
         if os.path.exists(out):
             os.remove(out)
@@ -152,6 +153,20 @@ def main():
         check(r.returncode == 2 and "compare:" in r.stderr and flag in r.stderr,
               f"{args}: exit {r.returncode}, stderr {r.stderr!r}")
         check(not os.path.exists(out), f"{args}: wrote {out}")
+    # --tolerance: the practical loop stops only where the measurement and its predicted rest
+    # are within the tolerance, a convex set, so every run ends within it; the default 1 cm
+    # leaves some further than the tighter bound.
+    finals = {}
+    for name, extra in (("tight", ["--tolerance", "0.003,1"]), ("default", [])):
+        out = path(f"tolerance-{name}.csv")
+        r = run(compare, "--robot", "dynamic", "--controllers", "practical", "--samples", "12",
+                "--seed", "5", "--threads", "2", "--progress", "off", "--csv", out, *extra)
+        check(r.returncode == 0, f"--tolerance {name}: exit {r.returncode}: {r.stderr}")
+        with open(out) as f:
+            finals[name] = [float(row["final_error"]) for row in csv.DictReader(f)]
+    check(len(finals["tight"]) == 12 and max(finals["tight"]) <= 0.003 + 1e-9,
+          f"--tolerance 0.003,1: final errors {finals['tight']}")
+    check(max(finals["default"]) > 0.003, f"default tolerance: final errors {finals['default']}")
     print(f"{len(failures)} failed" if failures else "all compare checks passed")
     return 1 if failures else 0
 

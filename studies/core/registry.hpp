@@ -87,14 +87,20 @@ inline uc::PracticalDynamicParamsd tuned_dynamic(const Robot& r) {
   return params;
 }
 
+/// The practical mode's loop parameters, with the robot's stop tolerance where it has one.
+inline uc::ControlLoopParamsd practical_loop(const Robot& r) {
+  uc::ControlLoopParamsd p = uc::practical_loop_params<double>();
+  if (r.stop_position > 0) p.tolerance.position = r.stop_position;
+  if (r.stop_heading > 0) p.tolerance.heading = r.stop_heading;
+  return p;
+}
+
 inline uc::ControlLoop<uc::PracticalKinematicControllerd> practical_kinematic(const Robot& r) {
-  return uc::ControlLoop<uc::PracticalKinematicControllerd>(tuned_kinematic(r),
-                                                            uc::practical_loop_params<double>());
+  return uc::ControlLoop<uc::PracticalKinematicControllerd>(tuned_kinematic(r), practical_loop(r));
 }
 
 inline uc::ControlLoop<uc::PracticalDynamicControllerd> practical_dynamic(const Robot& r) {
-  return uc::ControlLoop<uc::PracticalDynamicControllerd>(tuned_dynamic(r),
-                                                          uc::practical_loop_params<double>());
+  return uc::ControlLoop<uc::PracticalDynamicControllerd>(tuned_dynamic(r), practical_loop(r));
 }
 
 inline uc::ControlLoop<uc::DynamicControllerd> paper_dynamic(const Robot& r) {

@@ -30,6 +30,9 @@ struct Robot {
   double observer_ratio = 0;  // force-driven practical mode: b_d / min(b_v, b_w), >= 0
   double rate = 100;          // control rate [Hz]
   double position_noise = 0;  // sigma of x, y the tuner is told [m]
+  // The practical mode's goal tolerance (its loop stops within it) [m, rad]; 0: that of
+  // practical_loop_params() (1 cm, 1 degree).
+  double stop_position = 0, stop_heading = 0;
 
   /// The |v|, |omega| bounds: the limits on a velocity-driven robot, the caps on a force-driven.
   double max_speed() const { return drive == Drive::kVelocity ? limit_a : speed_cap; }
