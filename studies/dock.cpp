@@ -11,10 +11,12 @@
 #include <cmath>
 #include <cstdio>
 #include <deque>
+#include <exception>
 #include <fstream>
 #include <limits>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <random>
 #include <sstream>
@@ -592,8 +594,7 @@ Options parse(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  const Options o = parse(argc, argv);
+int dock(const Options& o) {
   std::optional<streaming::AtomicFile> csv, summary, paths;
   if (!o.csv.empty()) {
     csv.emplace(o.csv, "--csv");
@@ -630,18 +631,27 @@ int main(int argc, char** argv) {
           std::vector<std::vector<std::array<double, 4>>> traces(
               static_cast<std::size_t>(std::min(o.samples, o.path_runs)));
           std::atomic<long> next{0};
+          std::mutex failed;
+          std::exception_ptr error;  // a run's exception (a robot the tuner refuses): stop
           const auto worker = [&] {
-            for (long k = next++; k < o.samples; k = next++) {
-              auto* path = k < static_cast<long>(traces.size())
-                               ? &traces[static_cast<std::size_t>(k)]
-                               : nullptr;
-              results[static_cast<std::size_t>(k)] = run_one(s, k, path);
+            try {
+              for (long k = next++; k < o.samples; k = next++) {
+                auto* path = k < static_cast<long>(traces.size())
+                                 ? &traces[static_cast<std::size_t>(k)]
+                                 : nullptr;
+                results[static_cast<std::size_t>(k)] = run_one(s, k, path);
+              }
+            } catch (...) {
+              next = o.samples;
+              const std::lock_guard<std::mutex> lock(failed);
+              if (!error) error = std::current_exception();
             }
           };
           std::vector<std::thread> pool;
           for (unsigned t = 1; t < o.threads; ++t) pool.emplace_back(worker);
           worker();
           for (auto& t : pool) t.join();
+          if (error) std::rethrow_exception(error);
           Tally tally;
           for (long k = 0; k < o.samples; ++k) {
             const DockOutcome& r = results[static_cast<std::size_t>(k)];
@@ -704,4 +714,12 @@ int main(int argc, char** argv) {
   if (summary) summary->commit();
   if (paths) paths->commit();
   return 0;
+}
+
+int main(int argc, char** argv) {
+  try {
+    return dock(parse(argc, argv));
+  } catch (const std::exception& e) {
+    cli::fail(e.what());
+  }
 }

@@ -145,6 +145,9 @@ def main():
                        (["--speeds", "0,1"], "--speeds"), (["--mass", "-1"], "--mass"),
                        (["--inertia", "0"], "--inertia"),
                        (["--tolerance", "0,1"], "--tolerance"),
+                       # refused by the tuner inside a worker thread: reported, not aborted
+                       (["--robot", "dynamic", "--mass", "1000", "--threads", "2"],
+                        "DynamicRobot::max_force"),
                        (["--bogus", "1"], "--bogus")):
         if os.path.exists(out):
             os.remove(out)

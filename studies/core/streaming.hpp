@@ -9,6 +9,7 @@
 #include <condition_variable>
 #include <cstdio>
 #include <cstdlib>
+#include <exception>
 #include <fstream>
 #include <iterator>
 #include <map>
@@ -81,7 +82,9 @@ class ProgressBar {
 /// Runs `run(i)` for i = 0 .. count-1 on `threads` threads and calls `sink(i, result)` for each
 /// in order of i, from one thread at a time. At most 64 results per thread wait for their turn:
 /// a run is started only when its slot in the window is free, so memory is bounded by the
-/// thread count, whatever `count` is. `done` counts finished runs (for a progress bar).
+/// thread count, whatever `count` is. `done` counts finished runs (for a progress bar). A run
+/// that throws stops the others from starting and its exception is rethrown here, on the
+/// caller's thread.
 template <typename Result, typename Run, typename Sink>
 void ordered_parallel(long count, unsigned threads, const Run& run, const Sink& sink,
                       std::atomic<long>& done) {
@@ -90,7 +93,8 @@ void ordered_parallel(long count, unsigned threads, const Run& run, const Sink& 
   std::mutex mutex;
   std::condition_variable free_slot;
   long next = 0, written = 0;
-  const auto worker = [&] {
+  std::exception_ptr error;  // the first run's exception: no run starts after it
+  const auto work = [&] {
     for (;;) {
       long i = 0;
       {
@@ -115,10 +119,21 @@ void ordered_parallel(long count, unsigned threads, const Run& run, const Sink& 
       free_slot.notify_all();
     }
   };
+  const auto worker = [&] {
+    try {
+      work();
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(mutex);
+      if (!error) error = std::current_exception();
+      next = count;
+      free_slot.notify_all();
+    }
+  };
   std::vector<std::thread> pool;
   for (unsigned k = 1; k < threads; ++k) pool.emplace_back(worker);
   worker();
   for (auto& t : pool) t.join();
+  if (error) std::rethrow_exception(error);
 }
 
 /// Nearest-rank percentiles of values as they are printed with one printf format: the values
