@@ -210,6 +210,43 @@ TEST_CASE("disturbance observer braking distance against Coulomb friction",
   }
 }
 
+TEST_CASE("practical dynamic reference is the kinematic law where no braking bound binds",
+          "[practical][observer]") {
+  // Heading along the goal's axis (x1 = 0: not turning back) and at rest, 2-3 m from the goal:
+  // the kinematic law turns on the spot to the line through the goal faster than |v| max (0.8)
+  // but within |w| max (1.7); the reference keeps that turn rate, bounded by the turn rate.
+  const PracticalDynamicParamsd p = distinct_params();
+  const PracticalDynamicControllerd c(p);
+  const PracticalKinematicControllerd kinematic(p.kinematic);
+  for (const Posed& pose : {Posed(-2, 0.6, 0), Posed(2, 0.6, 0), Posed(-3, 1, 0)}) {
+    INFO("pose " << pose.transpose());
+    const Velocityd expected = kinematic.compute(pose).input;
+    REQUIRE(std::abs(expected[1]) > p.kinematic.max_speed);
+    REQUIRE(std::abs(expected[1]) < p.kinematic.max_turn_rate);
+    const Velocityd reference = c.reference(DynamicStated(pose[0], pose[1], 0, 0, 0)).input;
+    CHECK(reference[0] == Approx(expected[0]).margin(1e-12));
+    CHECK(reference[1] == Approx(expected[1]).margin(1e-12));
+  }
+}
+
+TEST_CASE("disturbance observer braking beyond the knee is the frictionless distance",
+          "[practical][observer]") {
+  // Where b |v| exceeds the deceleration bound F/m the brake saturates: the distance is the
+  // Spec's frictionless one, friction or not (the rule's own statement). Here F/m = 2.4 m/s^2,
+  // b_v = 9 /s: the knee at 0.27 m/s; at 0.5 m/s beyond it, at 0.1 m/s below it (shorter).
+  const PracticalDynamicParamsd p = distinct_params();
+  const PracticalDynamicControllerd c(p);
+  const double knee = p.max_force / p.model.mass / p.speed_bandwidth;
+  REQUIRE(knee == Approx(30.0 / 12.5 / 9).epsilon(1e-12));
+  const Wrenchd friction(1.5, 0.0);  // opposes a positive v
+  const DynamicStated fast(0, 0, 0, 0.5, 0);
+  REQUIRE(0.5 > knee);
+  CHECK(c.stopping_state(fast, friction) == c.stopping_state(fast));
+  const DynamicStated slow(0, 0, 0, 0.1, 0);
+  REQUIRE(0.1 < knee);
+  CHECK(c.stopping_state(slow, friction)[0] < c.stopping_state(slow)[0]);
+}
+
 TEST_CASE("disturbance observer validation names the field", "[practical][observer]") {
   PracticalDynamicParamsd p = distinct_params();
   for (const double bad : {-0.1, std::nan(""), std::numeric_limits<double>::infinity()}) {

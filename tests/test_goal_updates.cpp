@@ -309,6 +309,22 @@ TEST_CASE("static pose filter averages headings across pi without a 2 pi jump", 
   CHECK(std::abs(h) <= kPi);
 }
 
+TEST_CASE("static pose filter judges each jump by its own channel's sigma", "[pose-filter]") {
+  // After one measurement with sigma_p 1 mm and sigma_h 0.1 rad, the next one's difference has
+  // sigma sqrt(2) * 0.1 = 0.141 rad in heading (the estimate's heading sigma, not its position
+  // one: that would give 0.1): 0.6 rad is 4.2 of it, within the default 6, so fused.
+  StaticPoseFilterd filter;
+  filter.update(Posed(0, 0, 0), 0.001, 0.1);
+  CHECK(filter.update(Posed(0, 0, 0.6), 0.001, 0.1) == StaticPoseFilterd::Result::kFused);
+  // and in position the position's: 1 mm each, 8 mm is 5.7 sigma (fused), 9 mm 6.4 (restarted)
+  StaticPoseFilterd other;
+  other.update(Posed(0, 0, 0), 0.001, 0.1);
+  CHECK(other.update(Posed(0.008, 0, 0), 0.001, 0.1) == StaticPoseFilterd::Result::kFused);
+  StaticPoseFilterd third;
+  third.update(Posed(0, 0, 0), 0.001, 0.1);
+  CHECK(third.update(Posed(0, 0.009, 0), 0.001, 0.1) == StaticPoseFilterd::Result::kRestarted);
+}
+
 TEST_CASE("static pose filter restarts on a jump and ignores bad measurements", "[pose-filter]") {
   StaticPoseFilterParamsd params;
   params.restart_sigmas = 4;
