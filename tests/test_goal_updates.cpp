@@ -312,10 +312,11 @@ TEST_CASE("static pose filter averages headings across pi without a 2 pi jump", 
 TEST_CASE("static pose filter judges each jump by its own channel's sigma", "[pose-filter]") {
   // After one measurement with sigma_p 1 mm and sigma_h 0.1 rad, the next one's difference has
   // sigma sqrt(2) * 0.1 = 0.141 rad in heading (the estimate's heading sigma, not its position
-  // one: that would give 0.1): 0.6 rad is 4.2 of it, within the default 6, so fused.
+  // one: that would give 0.1, and 6 of it 0.6): 0.7 rad is 4.95 of it, within the default 6, so
+  // fused.
   StaticPoseFilterd filter;
   filter.update(Posed(0, 0, 0), 0.001, 0.1);
-  CHECK(filter.update(Posed(0, 0, 0.6), 0.001, 0.1) == StaticPoseFilterd::Result::kFused);
+  CHECK(filter.update(Posed(0, 0, 0.7), 0.001, 0.1) == StaticPoseFilterd::Result::kFused);
   // and in position the position's: 1 mm each, 8 mm is 5.7 sigma (fused), 9 mm 6.4 (restarted)
   StaticPoseFilterd other;
   other.update(Posed(0, 0, 0), 0.001, 0.1);
