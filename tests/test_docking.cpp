@@ -6,6 +6,8 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <tuple>
+#include <type_traits>
 
 #include "test_support.hpp"
 #include "unicycle_control/docking_loop.hpp"
@@ -210,74 +212,138 @@ TEST_CASE("docking parameters are validated by name", "[docking]") {
   CHECK_THROWS_WITH(d.validate(), Catch::Contains("StaticPoseFilterParams::restart_sigmas"));
 }
 
+namespace {
+
+// One docking run of Controller at 50 Hz from @p start (the dock seen exactly at t = 0) on the
+// robots of the docking study: what the docking checks look at.
+struct DockRun {
+  double lateral_at_020 = -1;  // |y| when first within 0.2 m of the dock along its axis
+  double max_along = -1;       // the furthest past the dock along its axis [m]
+  bool docked = false;
+  Posed end = Posed::Zero();  // in the dock's frame
+};
+
+template <typename Controller>
+DockRun dock_from(const Posed& dock, const Posed& start, bool backward) {
+  using State = typename Controller::State;
+  constexpr bool kDynamic = std::is_same_v<State, DynamicStated>;
+  DockingParamsd d;
+  d.direction = backward ? DockDirection::kBackward : DockDirection::kForward;
+  typename Controller::Params params;
+  if constexpr (kDynamic) {
+    DynamicRobotd robot;
+    robot.model.mass = 20;
+    robot.model.inertia = 0.8;
+    robot.max_force = 20;
+    robot.max_torque = 4;
+    robot.max_speed = 0.25;
+    robot.max_turn_rate = 0.75;
+    robot.control_period = 0.02;
+    params = tune_practical(robot);
+  } else {
+    params = kinematic_params();
+  }
+  DockingLoop<Controller> loop(params, docking_loop_params(), d);
+  State x0 = State::Zero();
+  x0.template head<3>() = start;
+  SampledSimulationOptionsd options;
+  options.control_period = 0.02;
+  options.physics_dt = 0.002;
+  options.duration = 40;
+  DockRun run;
+  const auto measure = [&](double t, const State& x) {
+    if (t == 0) loop.perceive(dock, 0.002, 0.01, t);
+    return x;
+  };
+  const auto observe = [&](const auto& r) {
+    const Posed in_dock = to_goal_frame(Posed(r.state.template head<3>()), dock);
+    run.max_along = std::max(run.max_along, in_dock[0]);
+    if (run.lateral_at_020 < 0 && in_dock[0] >= -0.2) run.lateral_at_020 = std::abs(in_dock[1]);
+    run.docked = loop.docked();
+  };
+  const auto actuate = [](double, const State&, const auto& command) { return command; };
+  State end;
+  if constexpr (kDynamic) {
+    DynamicModelParamsd m;
+    m.mass = 20;
+    m.inertia = 0.8;
+    end = run_sampled(DynamicModeld(m), loop, x0, options, measure, actuate, observe);
+  } else {
+    end = run_sampled(KinematicModeld{}, loop, x0, options, measure, actuate, observe);
+  }
+  run.end = to_goal_frame(Posed(end.template head<3>()), dock);
+  return run;
+}
+
+template <typename Controller>
+void require_docked_straight_in(const DockRun& run, bool backward) {
+  CHECK(run.max_along <= 0.01);       // never past the dock by more than its 1 cm
+  CHECK(run.lateral_at_020 <= 0.01);  // on the axis for the last 0.2 m
+  CHECK(run.docked);
+  CHECK(std::abs(run.end[0]) <= 0.01);
+  CHECK(std::abs(run.end[1]) <= 0.005);
+  CHECK(std::abs(wrap_angle(run.end[2] - (backward ? kPi : 0))) <= kDegree);
+}
+
+}  // namespace
+
 TEMPLATE_TEST_CASE("docking from staging starts is straight in and within the dock's tolerance",
                    "[docking]", PracticalKinematicControllerd, PracticalDynamicControllerd) {
   // Seeded staging starts 0.5-2 m in front of a dock at (0.3, -0.2, 0.5), within 0.3 m of its
   // axis and 30 degrees of the docked heading, both directions, the dock seen exactly.
-  using Controller = TestType;
-  using State = typename Controller::State;
-  constexpr bool kDynamic = std::is_same_v<State, DynamicStated>;
   const Posed dock(0.3, -0.2, 0.5);
   const double c = std::cos(dock[2]), s = std::sin(dock[2]);
   std::mt19937_64 gen(99);
   std::uniform_real_distribution<double> u(0, 1);
   for (int k = 0; k < 12; ++k) {
     const bool backward = k % 2 == 1;
-    DockingParamsd d;
-    d.direction = backward ? DockDirection::kBackward : DockDirection::kForward;
-    typename Controller::Params params;
-    if constexpr (kDynamic) {
-      DynamicRobotd robot;
-      robot.model.mass = 20;
-      robot.model.inertia = 0.8;
-      robot.max_force = 20;
-      robot.max_torque = 4;
-      robot.max_speed = 0.25;
-      robot.max_turn_rate = 0.75;
-      robot.control_period = 0.02;
-      params = tune_practical(robot);
-    } else {
-      params = kinematic_params();
-    }
-    DockingLoop<Controller> loop(params, docking_loop_params(), d);
     const double along = 0.5 + 1.5 * u(gen), side = -0.3 + 0.6 * u(gen);
     const double heading = dock[2] + (backward ? kPi : 0) + (-30 + 60 * u(gen)) * kDegree;
-    State x0 = State::Zero();
-    x0.template head<3>() =
-        Posed(dock[0] - along * c - side * s, dock[1] - along * s + side * c, heading);
-    SampledSimulationOptionsd options;
-    options.control_period = 0.02;
-    options.physics_dt = 0.002;
-    options.duration = 40;
-    double lateral_at_020 = -1, max_along = -1;
-    bool docked_at_rest = false;
-    const auto measure = [&](double t, const State& x) {
-      if (t == 0) loop.perceive(dock, 0.002, 0.01, t);
-      return x;
-    };
-    const auto observe = [&](const auto& r) {
-      const Posed in_dock = to_goal_frame(Posed(r.state.template head<3>()), dock);
-      max_along = std::max(max_along, in_dock[0]);
-      if (lateral_at_020 < 0 && in_dock[0] >= -0.2) lateral_at_020 = std::abs(in_dock[1]);
-      docked_at_rest = loop.docked();
-    };
-    const auto actuate = [](double, const State&, const auto& command) { return command; };
-    State end;
-    if constexpr (kDynamic) {
-      DynamicModelParamsd m;
-      m.mass = 20;
-      m.inertia = 0.8;
-      end = run_sampled(DynamicModeld(m), loop, x0, options, measure, actuate, observe);
-    } else {
-      end = run_sampled(KinematicModeld{}, loop, x0, options, measure, actuate, observe);
-    }
+    const Posed start(dock[0] - along * c - side * s, dock[1] - along * s + side * c, heading);
     INFO("start " << k << " along " << along << " side " << side);
-    const Posed in_dock = to_goal_frame(Posed(end.template head<3>()), dock);
-    CHECK(max_along <= 0.01);       // never past the dock by more than its 1 cm
-    CHECK(lateral_at_020 <= 0.01);  // on the axis for the last 0.2 m
-    CHECK(docked_at_rest);
-    CHECK(std::abs(in_dock[0]) <= 0.01);
-    CHECK(std::abs(in_dock[1]) <= 0.005);
-    CHECK(std::abs(wrap_angle(in_dock[2] - (backward ? kPi : 0))) <= kDegree);
+    require_docked_straight_in<TestType>(dock_from<TestType>(dock, start, backward), backward);
+  }
+}
+
+TEMPLATE_TEST_CASE("docking from inside the approach distance backs away before it goes in",
+                   "[docking]", PracticalKinematicControllerd, PracticalDynamicControllerd) {
+  // Starts nearer the dock than the approach pose, far off the axis and heading towards it (the
+  // staging region's corner): with the approach pose 0.6 m out the manoeuvre drove forwards to
+  // within 0.2 m of the dock 0.12 m off its axis before backing out. The pose is placed as far
+  // behind the robot as the robot is off the axis, so the first leg leads away from the dock.
+  const Posed dock = Posed::Zero();
+  for (const bool backward : {false, true}) {
+    for (const double side : {-0.28, 0.28, -0.2}) {
+      for (const double along : {0.5, 0.55}) {
+        const double heading = (side < 0 ? 1 : -1) * 0.5 + (backward ? kPi : 0);
+        const Posed start(-along, side, wrap_angle(heading));
+        INFO("along " << along << " side " << side << " backward " << backward);
+        require_docked_straight_in<TestType>(dock_from<TestType>(dock, start, backward), backward);
+      }
+    }
+  }
+}
+
+TEST_CASE("docking places the approach pose behind a robot that starts in front of it",
+          "[docking]") {
+  // By the rule: along + |y| where the robot is less than approach_distance + |y| in front of
+  // the dock, approach_distance otherwise; placed at the first update, again after a restart.
+  const Posed dock(1, 1, 0.4);
+  const double c = std::cos(dock[2]), s = std::sin(dock[2]);
+  const auto at = [&](double along, double side) {
+    return Posed(dock[0] - along * c - side * s, dock[1] - along * s + side * c, dock[2] + 0.3);
+  };
+  for (const auto& [along, side, expected] :
+       {std::tuple{0.5, -0.28, 0.78}, std::tuple{0.7, 0.2, 0.9}, std::tuple{0.81, 0.2, 0.6},
+        std::tuple{0.5, 0.05, 0.6}, std::tuple{1.5, 0.3, 0.6}}) {
+    KinematicDocking loop(kinematic_params(), docking_loop_params(), {});
+    loop.perceive(dock, 0.002, 0.01, 0);
+    loop.update(0, at(along, side));
+    INFO("along " << along << " side " << side);
+    const Posed goal = to_goal_frame(loop.loop().goal(), dock);
+    CHECK(-goal[0] == Approx(expected).margin(1e-12));
+    CHECK(goal[1] == Approx(0).margin(1e-12));
+    loop.update(0.02, at(0.3, 0.0));  // placed once: a later pose does not move it
+    CHECK(-to_goal_frame(loop.loop().goal(), dock)[0] == Approx(expected).margin(1e-12));
   }
 }

@@ -43,7 +43,10 @@ struct DockingParams {
   DockDirection direction = DockDirection::kForward;  ///< which end enters the dock
   StaticPoseFilterParams<Scalar> filter;              ///< when the dock counts as moved
   /// The approach pose: on the dock's axis this far in front of the docked pose [m], > 0. A
-  /// robot off the axis is brought onto it here first, so the last stretch is straight in.
+  /// robot off the axis is brought onto it here first, so the last stretch is straight in. A
+  /// robot that starts less than this plus its distance y from the axis in front of the dock
+  /// has the pose placed at its own distance + |y| instead (when larger): behind it, so that the
+  /// first leg leads away from the dock rather than swinging towards it.
   Scalar approach_distance = Scalar(0.6);
   /// On the axis: within this distance of it [m], > 0, ...
   Scalar axis_lateral = Scalar(0.005);
@@ -145,6 +148,20 @@ class DockingLoop {
       return {Input::Zero(), Law::kSingularity, LoopStatus::kRunning};
     }
     using std::max;
+    if (phase_ == DockingPhase::kApproach && !placed_) {
+      // From a start in front of the approach pose, the pose is moved out so that it is at least
+      // as far behind the robot as the robot is off the axis: the line to it then leads away
+      // from the dock, where one nearer would have the manoeuvre swing towards it.
+      using std::abs;
+      const Pose<Scalar> in_dock =
+          to_goal_frame(Pose<Scalar>(measured.template head<3>()), filter_.estimate());
+      const Scalar along = -in_dock[state_index::kX], off = abs(in_dock[state_index::kY]);
+      approach_ = along < docking_.approach_distance + off
+                      ? max(docking_.approach_distance, Scalar(along + off))
+                      : docking_.approach_distance;
+      placed_ = true;
+      loop_.set_goal(leg_goal());
+    }
     if (phase_ == DockingPhase::kApproach && (on_axis(measured) || loop_.goal_reached())) {
       phase_ = DockingPhase::kInsertion;
       // the lead point starts at the robot (at the dock with no contact speed of its own)
@@ -208,6 +225,8 @@ class DockingLoop {
   // A new estimate of the dock far from the last (or the first): the first leg again.
   void restart() noexcept {
     phase_ = DockingPhase::kApproach;
+    placed_ = false;
+    approach_ = docking_.approach_distance;
     frozen_ = false;
     lead_ = Scalar(0);
     loop_.set_goal(leg_goal());
@@ -219,7 +238,7 @@ class DockingLoop {
     using std::sin;
     const Pose<Scalar>& dock = frozen_ ? held_ : filter_.estimate();
     Pose<Scalar> goal = docked_pose(dock, docking_.direction);
-    const Scalar ahead = phase_ == DockingPhase::kApproach ? docking_.approach_distance : lead_;
+    const Scalar ahead = phase_ == DockingPhase::kApproach ? approach_ : lead_;
     const Scalar psi = dock[state_index::kTheta];
     goal[state_index::kX] -= ahead * cos(psi);
     goal[state_index::kY] -= ahead * sin(psi);
@@ -247,7 +266,9 @@ class DockingLoop {
   DockingParams<Scalar> docking_;
   StaticPoseFilter<Scalar> filter_;
   DockingPhase phase_ = DockingPhase::kWaiting;
-  bool frozen_ = false;                       // the goal takes no more updates (freeze_distance)
+  bool placed_ = false;          // the approach pose placed for the robot's start (update())
+  Scalar approach_ = Scalar(0);  // its distance in front of the docked pose [m]
+  bool frozen_ = false;          // the goal takes no more updates (freeze_distance)
   Pose<Scalar> held_ = Pose<Scalar>::Zero();  // the estimate when frozen
   Scalar lead_ = Scalar(0);    // the lead point's distance in front of the docked pose [m]
   Scalar last_t_ = Scalar(0);  // the last update's time [s]
