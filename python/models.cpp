@@ -184,7 +184,7 @@ void bind_models(py::module_& m) {
       "One channel's fit: m dv/dt = F - d v - c sgn(v) (or I dw/dt = N - d w - c sgn(w)).")
       .def_readonly("inertia", &ChannelFitd::inertia, "m [kg] or I [kg m^2]")
       .def_readonly("drag", &ChannelFitd::drag, "d [N s/m] or [N m s/rad]")
-      .def_readonly("coulomb", &ChannelFitd::coulomb, "c [N] or [N m]: friction c sgn(v)")
+      .def_readonly("coulomb", &ChannelFitd::coulomb, "Coulomb friction c (c sgn(v)) [N] or [N m]")
       .def_readonly("residual", &ChannelFitd::residual,
                     "RMS of the fit's error in the speed's step [m/s or rad/s]")
       .def("__repr__", [](const ChannelFitd& f) {

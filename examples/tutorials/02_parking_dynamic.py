@@ -10,7 +10,8 @@ import numpy as np
 import unicycle_control as uc
 
 
-def park(name, controller):
+def park(name: str,
+         controller: uc.DynamicController | uc.TrackedKinematicController) -> bool:
     """Runs one controller on the dynamic model (Table 1's m and I) and reports."""
     start = [0.0, 2.0, 0.0, 0.0, 0.0]  # at rest beside the goal
     run = uc.simulate(uc.DynamicModel(), controller, start,
@@ -19,7 +20,7 @@ def park(name, controller):
     end = run.state[-1]
     print(f"{name:<12} switches {run.switch_count}, first at t = {run.switch_times[0]:.3f} s, "
           f"max |F| {max_force:.3f} N, final distance {np.hypot(end[0], end[1]):.2e} m")
-    return np.linalg.norm(end) < 1e-2
+    return bool(np.linalg.norm(end) < 1e-2)
 
 
 dynamic = park("dynamic", uc.DynamicController())  # Table 1, eta_bar = 3

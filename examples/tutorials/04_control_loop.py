@@ -8,6 +8,7 @@ import math
 import sys
 
 import numpy as np
+from numpy.typing import NDArray
 import unicycle_control as uc
 
 PERIOD = 0.01  # control period [s], 100 Hz
@@ -15,14 +16,18 @@ PHYSICS = 1e-3  # the simulated robot's RK4 step [s]
 robot = uc.DynamicModel()  # Table 1's m and I
 
 
-def rk4(state, command, dt):
+def rk4(state: NDArray[np.float64], command: NDArray[np.float64],
+        dt: float) -> NDArray[np.float64]:
     """One classical RK4 step of the robot with the command held."""
-    f = lambda s: robot.derivative(s, command)  # noqa: E731
+    def f(s: NDArray[np.float64]) -> NDArray[np.float64]:
+        return robot.derivative(s, command)
+
     k1 = f(state)
     k2 = f(state + dt / 2 * k1)
     k3 = f(state + dt / 2 * k2)
     k4 = f(state + dt * k3)
-    return state + dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+    step: NDArray[np.float64] = state + dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+    return step
 
 
 loop = uc.ControlLoop(uc.DynamicControllerParams())  # the paper's dynamic controller, Table 1

@@ -7,6 +7,7 @@ which counts the updates where they could not deliver the command.
 import sys
 
 import numpy as np
+from numpy.typing import NDArray
 import unicycle_control as uc
 
 wheels = uc.DifferentialDriveParams(wheel_radius=0.1, track_width=0.5, max_wheel_torque=2.0)
@@ -24,7 +25,8 @@ saturated = 0
 max_tau = 0.0
 
 
-def actuate(t, state, command):
+def actuate(t: float, state: NDArray[np.float64],
+            command: NDArray[np.float64]) -> NDArray[np.float64]:
     """What the wheels deliver of the command; counts the updates they could not."""
     global saturated, max_tau
     applied = drive.achievable_wrench(command)

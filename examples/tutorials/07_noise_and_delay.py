@@ -9,12 +9,13 @@ import math
 import sys
 
 import numpy as np
+from numpy.typing import NDArray
 import unicycle_control as uc
 
 generator = np.random.RandomState(2007)
 
 
-def gaussian():
+def gaussian() -> float:
     """One N(0, 1) sample by Box-Muller from two raw 32-bit draws."""
     a, b = generator.randint(0, 2**32, size=2, dtype=np.uint64)
     u1 = (float(a) + 1.0) / 4294967296.0  # (0, 1]
@@ -25,7 +26,7 @@ def gaussian():
 SIGMA_POSITION, SIGMA_HEADING = 0.01, math.pi / 180.0  # 1 cm, 1 degree
 
 
-def measure(t, pose):
+def measure(t: float, pose: NDArray[np.float64]) -> list[float]:
     dx, dy = SIGMA_POSITION * gaussian(), SIGMA_POSITION * gaussian()
     return [pose[0] + dx, pose[1] + dy, pose[2] + SIGMA_HEADING * gaussian()]
 
@@ -33,7 +34,8 @@ def measure(t, pose):
 pending = np.zeros(2)  # the command sent one period ago
 
 
-def actuate(t, pose, command):
+def actuate(t: float, pose: NDArray[np.float64],
+            command: NDArray[np.float64]) -> NDArray[np.float64]:
     global pending
     applied, pending = pending, command
     return applied

@@ -32,3 +32,30 @@ foreach(tutorial IN LISTS UNICYCLE_CONTROL_TUTORIALS)
       PASS_REGULAR_EXPRESSION "tutorial and mirror agree")
   endif()
 endforeach()
+
+# The stubs are what generate_stubs.py makes of this build's module (a binding changed without
+# them regenerated fails here), and the tests and tutorials are mypy --strict clean against them.
+find_program(UNICYCLE_CONTROL_MYPY mypy)
+if(UNICYCLE_CONTROL_MYPY)
+  add_test(NAME python_stubs_current
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/python/generate_stubs.py
+      $<TARGET_FILE_DIR:unicycle_control_python> ${PROJECT_SOURCE_DIR}/python/unicycle_control.pyi
+      --check)
+  set_tests_properties(python_stubs_current PROPERTIES PASS_REGULAR_EXPRESSION "the stubs are current")
+  file(GLOB tutorial_mirrors ${PROJECT_SOURCE_DIR}/examples/tutorials/*.py)
+  add_test(NAME python_mypy_strict
+    COMMAND ${CMAKE_COMMAND} -E env MYPYPATH=${PROJECT_SOURCE_DIR}/python
+      ${Python3_EXECUTABLE} -m mypy --config-file ${PROJECT_SOURCE_DIR}/pyproject.toml
+        --no-incremental ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/python/example.py
+        ${tutorial_mirrors})
+  set_tests_properties(python_mypy_strict PROPERTIES PASS_REGULAR_EXPRESSION "^Success: no issues")
+
+  # The wheel: built from a copy of the tree, installed into a fresh venv, tested there.
+  add_test(NAME python_wheel
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/check_wheel.py ${PROJECT_SOURCE_DIR}
+      ${CMAKE_CURRENT_BINARY_DIR}/wheel ${parking_args})
+  set_tests_properties(python_wheel PROPERTIES TIMEOUT 900
+    PASS_REGULAR_EXPRESSION "wheel built, installed and tested")
+else()
+  message(STATUS "mypy not found: the stub, mypy and wheel checks are not run")
+endif()

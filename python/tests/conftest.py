@@ -7,13 +7,13 @@ import sys
 import pytest
 
 
-def pytest_addoption(parser):
+def pytest_addoption(parser: pytest.Parser) -> None:
     parser.addoption("--module-dir", required=True, help="directory of the built module")
     parser.addoption("--parallel-parking", default="", help="the C++ parallel_parking example")
     parser.addoption("--work-dir", default="", help="scratch directory for the example's CSVs")
 
 
-def pytest_configure(config):
+def pytest_configure(config: pytest.Config) -> None:
     module_dir = os.path.abspath(config.getoption("--module-dir"))
     sys.path.insert(0, module_dir)
     import unicycle_control
@@ -23,11 +23,13 @@ def pytest_configure(config):
         raise pytest.UsageError(f"imported unicycle_control from {found}, not {module_dir}")
 
 
-@pytest.hookimpl(tryfirst=True)  # before -k / -m deselect anything
-def pytest_collection_modifyitems(session, config, items):
+# before -k / -m deselect anything (pluggy's decorator is untyped)
+@pytest.hookimpl(tryfirst=True)  # type: ignore[misc]
+def pytest_collection_modifyitems(session: pytest.Session, config: pytest.Config,
+                                  items: list[pytest.Item]) -> None:
     # A file whose tests all vanished (a syntax slip in a decorator, a renamed function) would
     # otherwise pass silently; pytest itself fails (exit 5) only when nothing is collected.
-    files = set()
+    files: set[str] = set()
     for arg in config.args:
         path = os.path.abspath(arg.split("::")[0])
         if os.path.isdir(path):
@@ -41,16 +43,16 @@ def pytest_collection_modifyitems(session, config, items):
 
 
 @pytest.fixture(scope="session")
-def parking_binary(request):
-    path = request.config.getoption("--parallel-parking")
+def parking_binary(request: pytest.FixtureRequest) -> str:
+    path = str(request.config.getoption("--parallel-parking"))
     if not path:
         pytest.fail("--parallel-parking not given: the examples are not built")
     return path
 
 
 @pytest.fixture(scope="session")
-def work_dir(request, tmp_path_factory):
-    path = request.config.getoption("--work-dir")
+def work_dir(request: pytest.FixtureRequest, tmp_path_factory: pytest.TempPathFactory) -> str:
+    path = str(request.config.getoption("--work-dir"))
     if not path:
         return str(tmp_path_factory.mktemp("work"))
     os.makedirs(path, exist_ok=True)

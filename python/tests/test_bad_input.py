@@ -2,6 +2,7 @@
 may come out (no crash, no other exception), and a controller's output stays finite for any
 finite input."""
 import math
+from typing import Any, Callable
 
 import numpy as np
 import pytest
@@ -38,7 +39,8 @@ CALLS = [
 
 
 @pytest.mark.parametrize("function, args", CALLS)
-def test_wrong_arguments_raise_value_or_type_errors_only(function, args):
+def test_wrong_arguments_raise_value_or_type_errors_only(function: Callable[..., object],
+                                                          args: list[Any]) -> None:
     function(*args)  # the good call works
     for i in range(len(args)):
         for bad in GARBAGE:
@@ -52,9 +54,9 @@ def test_wrong_arguments_raise_value_or_type_errors_only(function, args):
         function(*args, None, None, None, None, None)  # too many arguments
 
 
-def test_finite_input_gives_finite_output_for_every_controller():
+def test_finite_input_gives_finite_output_for_every_controller() -> None:
     rng = np.random.default_rng(99)
-    controllers = [uc.KinematicController(), uc.PracticalKinematicController(),
+    controllers: list[Any] = [uc.KinematicController(), uc.PracticalKinematicController(),
                    uc.DynamicController(), uc.TrackedKinematicController(),
                    uc.PracticalDynamicController()]
     for c in controllers:
@@ -74,13 +76,13 @@ STRUCTS = [uc.KinematicInvariantGains, uc.DynamicControllerParams, uc.PracticalK
            uc.DynamicRobot, uc.SampledSimulationOptions, uc.WrenchLimits]
 
 
-def fields(struct):
+def fields(struct: type) -> list[str]:
     return [name for name in dir(struct)
             if isinstance(getattr(struct, name), property) and not name.startswith("_")]
 
 
-@pytest.mark.parametrize("struct", STRUCTS, ids=lambda s: s.__name__)
-def test_setting_a_field_to_a_wrong_type_names_the_field(struct):
+@pytest.mark.parametrize("struct", STRUCTS, ids=[s.__name__ for s in STRUCTS])
+def test_setting_a_field_to_a_wrong_type_names_the_field(struct: type) -> None:
     names = fields(struct)
     assert names, f"{struct.__name__} has no fields to check"
     for name in names:
@@ -95,16 +97,16 @@ def test_setting_a_field_to_a_wrong_type_names_the_field(struct):
             assert repr(getattr(params, name)) == before
 
 
-def test_field_errors_say_what_the_field_takes():
+def test_field_errors_say_what_the_field_takes() -> None:
     with pytest.raises(TypeError, match=r"^PracticalKinematicParams\.eta_bar must be a float, "
                                         r"got NoneType$"):
-        uc.PracticalKinematicParams().eta_bar = None
+        uc.PracticalKinematicParams().eta_bar = None  # type: ignore[assignment]
     with pytest.raises(TypeError, match=r"^ControlLoopParams\.settle_updates must be an int, "
                                         r"got float$"):
-        uc.ControlLoopParams().settle_updates = 2.5
+        uc.ControlLoopParams().settle_updates = 2.5  # type: ignore[assignment]
     with pytest.raises(TypeError, match=r"^ControlLoopParams\.safety must be a SafetyGuard or "
                                         r"None, got str$"):
-        uc.ControlLoopParams().safety = "on"
+        uc.ControlLoopParams().safety = "on"  # type: ignore[assignment]
     p = uc.ControlLoopParams()
     p.settle_updates = 3  # the right types still go in, nested edits still reach the parent
     p.safety = uc.SafetyGuard()
@@ -116,15 +118,16 @@ def test_field_errors_say_what_the_field_takes():
 
 
 @pytest.mark.parametrize("hook", ["measure", "actuate"])
-def test_a_hook_that_is_not_callable_is_named_before_the_run(hook):
+def test_a_hook_that_is_not_callable_is_named_before_the_run(hook: str) -> None:
     loop = uc.ControlLoop(uc.KinematicControllerParams())
     with pytest.raises(TypeError, match=rf"^simulate_sampled\(\): {hook} must be callable, .* "
                                         r"or None; got str$"):
-        uc.simulate_sampled(uc.KinematicModel(), loop, POSE, **{hook: "abc"})
+        hooks: dict[str, Any] = {hook: "abc"}
+        uc.simulate_sampled(uc.KinematicModel(), loop, POSE, **hooks)
     assert loop.switch_count == 0 and not loop.goal_reached  # the loop was not run
 
 
-def test_without_numpy_the_import_says_so(request):
+def test_without_numpy_the_import_says_so(request: pytest.FixtureRequest) -> None:
     import subprocess
     import sys
     module_dir = request.config.getoption("--module-dir")

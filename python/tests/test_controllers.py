@@ -1,8 +1,10 @@
 """Controllers and ControlLoop: law (6) in closed form, the hysteresis, finite commands on the
 singular set, limits kept, and a non-finite measurement answered with zero and its status."""
 import math
+from typing import Any
 
 import numpy as np
+from numpy.typing import NDArray
 import pytest
 import unicycle_control as uc
 
@@ -17,7 +19,7 @@ LIMITS = {uc.KinematicControllerParams: uc.VelocityLimits,
           uc.PracticalKinematicParams: uc.VelocityLimits}
 
 
-def integrator(pose):
+def integrator(pose: NDArray[np.float64]) -> tuple[float, float, float, float]:
     """(3) by hand: x1 = theta, x2 = z2, x3 = theta z2 - 2 z3."""
     x, y, theta = pose
     z2 = x * math.cos(theta) + y * math.sin(theta)
@@ -25,7 +27,7 @@ def integrator(pose):
     return theta, z2, theta * z2 - 2 * z3, z3
 
 
-def test_kinematic_invariant_command_is_law_6():
+def test_kinematic_invariant_command_is_law_6() -> None:
     k1, k2 = 0.6, 0.9
     controller = uc.KinematicController()
     for _ in range(50):
@@ -45,7 +47,7 @@ def test_kinematic_invariant_command_is_law_6():
         np.testing.assert_array_equal(controller(pose), out.input)
 
 
-def test_hysteresis_needs_the_previous_law():
+def test_hysteresis_needs_the_previous_law() -> None:
     params = uc.KinematicControllerParams(eta_bar=3.0, eta_hysteresis=1.0)
     controller = uc.KinematicController(params)
     pose = uc.pose_from_integrator([0.3, 0.4, 1.75])  # r = 0.5, eta = 3.5
@@ -65,7 +67,7 @@ EDITED = {uc.KinematicControllerParams: {"eta_bar": 2.5},
 
 
 @pytest.mark.parametrize("controller, params", KINEMATIC + DYNAMIC)
-def test_controller_keeps_its_params(controller, params):
+def test_controller_keeps_its_params(controller: Any, params: Any) -> None:
     p = params(**EDITED[params])
     c = controller(p)
     assert c.params == p != params()
@@ -74,7 +76,8 @@ def test_controller_keeps_its_params(controller, params):
 
 
 @pytest.mark.parametrize("controller, params", KINEMATIC + DYNAMIC)
-def test_commands_are_finite_on_the_singular_set_and_at_the_origin(controller, params):
+def test_commands_are_finite_on_the_singular_set_and_at_the_origin(controller: Any,
+                                                                   params: Any) -> None:
     c = controller(params())
     for pose in ([0.0, 0.0, 0.0], [0.0, 2.0, 0.0], [0.0, -1e-300, 0.0], [1e-300, 0.0, 0.0]):
         state = pose if c.state_size == 3 else pose + [0.0, 0.0]
@@ -85,7 +88,7 @@ def test_commands_are_finite_on_the_singular_set_and_at_the_origin(controller, p
         assert np.all(np.isfinite(c.stop(state)))
 
 
-def test_practical_kinematic_keeps_its_limits():
+def test_practical_kinematic_keeps_its_limits() -> None:
     params = uc.PracticalKinematicParams(max_speed=0.5, max_turn_rate=1.5)
     c = uc.PracticalKinematicController(params)
     for _ in range(200):
@@ -94,7 +97,8 @@ def test_practical_kinematic_keeps_its_limits():
 
 
 @pytest.mark.parametrize("controller, params", KINEMATIC + DYNAMIC)
-def test_non_finite_measurement_commands_zero_with_its_status(controller, params):
+def test_non_finite_measurement_commands_zero_with_its_status(controller: Any,
+                                                              params: Any) -> None:
     limits = LIMITS.get(params, uc.WrenchLimits)()
     loop = uc.ControlLoop(params(), uc.ControlLoopParams(), limits)
     n = loop.state_size
@@ -110,7 +114,7 @@ def test_non_finite_measurement_commands_zero_with_its_status(controller, params
     assert loop.update(0.03, start).status == uc.LoopStatus.RUNNING
 
 
-def test_loop_goal_frame_and_state_size_checks():
+def test_loop_goal_frame_and_state_size_checks() -> None:
     loop = uc.ControlLoop(uc.KinematicControllerParams())
     assert loop.set_goal([1.0, 2.0, 0.5]) and list(loop.goal) == [1.0, 2.0, 0.5]
     assert not loop.set_goal([math.nan, 0.0, 0.0])
@@ -121,10 +125,12 @@ def test_loop_goal_frame_and_state_size_checks():
     with pytest.raises(ValueError, match=r"measured must have shape \(3,\), got \(5,\)"):
         loop.update(0.01, [1.0, 2.0, 0.5, 0.0, 0.0])
     with pytest.raises(TypeError):
-        uc.ControlLoop(uc.KinematicControllerParams(), uc.ControlLoopParams(), uc.WrenchLimits())
+        # mypy refuses this too: no overload pairs kinematic params with WrenchLimits
+        uc.ControlLoop(uc.KinematicControllerParams(), uc.ControlLoopParams(),
+                       uc.WrenchLimits())  # type: ignore[call-overload]
 
 
-def test_safety_guard_stops_a_run_gone_wrong():
+def test_safety_guard_stops_a_run_gone_wrong() -> None:
     loop = uc.ControlLoop(uc.KinematicControllerParams(),
                           uc.ControlLoopParams(safety=uc.SafetyGuard(max_distance_ratio=2.0)))
     assert loop.update(0.0, [1.0, 1.0, 0.0]).status == uc.LoopStatus.RUNNING
@@ -135,7 +141,7 @@ def test_safety_guard_stops_a_run_gone_wrong():
     assert not loop.safety_stopped
 
 
-def test_stopping_state_is_the_state_but_where_the_controller_brakes():
+def test_stopping_state_is_the_state_but_where_the_controller_brakes() -> None:
     moving = np.array([0.1, -0.2, 0.3, 0.02, -0.01])
     for cls, params in DYNAMIC[:2]:
         assert np.array_equal(cls(params()).stopping_state(moving), moving)
@@ -152,7 +158,7 @@ def test_stopping_state_is_the_state_but_where_the_controller_brakes():
     assert np.array_equal(rest[3:], moving[3:])
 
 
-def test_update_goal_keeps_the_run_and_reports_jumps_and_stale_estimates():
+def test_update_goal_keeps_the_run_and_reports_jumps_and_stale_estimates() -> None:
     # An estimate equal to the goal is no update: the same commands as a loop without any.
     goal = (1.0, -0.5, 3.0)
     plain = uc.ControlLoop(uc.KinematicControllerParams())
@@ -177,7 +183,7 @@ def test_update_goal_keeps_the_run_and_reports_jumps_and_stale_estimates():
     assert jumpy.goal.tolist() == [0.1, 0.0, 0.0]
 
 
-def test_practical_dynamic_reference_track_and_the_loop_disturbance_estimate():
+def test_practical_dynamic_reference_track_and_the_loop_disturbance_estimate() -> None:
     # reference() and track() with no disturbance are compute(); a ControlLoop with the observer
     # on measures F - m dv/dt from its held command and low-passes it at b_d.
     p = uc.PracticalDynamicParams()
@@ -195,12 +201,13 @@ def test_practical_dynamic_reference_track_and_the_loop_disturbance_estimate():
     p.disturbance_bandwidth = 5.0
     loop = uc.ControlLoop(p)
     first = loop.update(0.0, s0)
-    assert np.array_equal(loop.disturbance, [0, 0])
+    assert loop.disturbance is not None and np.array_equal(loop.disturbance, [0, 0])
     s1 = np.array([0.05, -0.02, 0.03, 0.01, -0.02])
     loop.update(0.01, s1)
     gain = 1 - math.exp(-5.0 * 0.01)
     measured = np.asarray(first.command) - np.array([12.5 * 0.01, 0.8 * -0.02]) / 0.01
+    assert loop.disturbance is not None
     assert np.allclose(loop.disturbance, gain * measured, rtol=1e-12, atol=1e-12)
     loop.reset()
-    assert np.array_equal(loop.disturbance, [0, 0])
+    assert loop.disturbance is not None and np.array_equal(loop.disturbance, [0, 0])
     assert uc.ControlLoop(uc.KinematicControllerParams()).disturbance is None

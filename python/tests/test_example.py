@@ -1,5 +1,6 @@
 """The Python example: python/example.py is the text docs/python.md shows, and it runs."""
 import os
+import pathlib
 import subprocess
 import sys
 
@@ -9,7 +10,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)
 EXAMPLE = os.path.join(ROOT, "python", "example.py")
 
 
-def test_python_page_shows_the_example_verbatim():
+def test_python_page_shows_the_example_verbatim() -> None:
     with open(EXAMPLE) as f:
         example = f.read()
     with open(os.path.join(ROOT, "docs", "python.md")) as f:
@@ -17,7 +18,7 @@ def test_python_page_shows_the_example_verbatim():
     assert f"```python\n{example}```" in readme
 
 
-def test_example_runs_and_plots(request, tmp_path):
+def test_example_runs_and_plots(request: pytest.FixtureRequest, tmp_path: pathlib.Path) -> None:
     pytest.importorskip("matplotlib")
     module_dir = os.path.abspath(request.config.getoption("--module-dir"))
     env = dict(os.environ, PYTHONPATH=module_dir, MPLBACKEND="Agg")

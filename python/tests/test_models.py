@@ -1,19 +1,21 @@
 """Models, transforms, limits and the differential drive against their closed forms, round trips,
 and bad arrays rejected by name."""
 import math
+from typing import Any
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 import pytest
 import unicycle_control as uc
 
 rng = np.random.default_rng(20261215)
 
 
-def random_pose():
+def random_pose() -> NDArray[np.float64]:
     return np.array([rng.uniform(-3, 3), rng.uniform(-3, 3), rng.uniform(-math.pi, math.pi)])
 
 
-def test_kinematic_model_is_equation_1():
+def test_kinematic_model_is_equation_1() -> None:
     for _ in range(20):
         pose, (v, w) = random_pose(), rng.uniform(-2, 2, 2)
         dot = uc.KinematicModel().derivative(pose, [v, w])
@@ -22,7 +24,7 @@ def test_kinematic_model_is_equation_1():
                                    rtol=0, atol=1e-15)
 
 
-def test_dynamic_model_is_equation_2():
+def test_dynamic_model_is_equation_2() -> None:
     model = uc.DynamicModel(uc.DynamicModelParams(mass=4.0, inertia=2.5))
     state = np.r_[random_pose(), 0.7, -0.3]
     dot = model.derivative(state, [2.0, -1.0])
@@ -31,7 +33,7 @@ def test_dynamic_model_is_equation_2():
         rtol=0, atol=1e-15)
 
 
-def test_transforms_round_trip():
+def test_transforms_round_trip() -> None:
     model = uc.DynamicModelParams()
     for _ in range(50):
         pose = random_pose()
@@ -50,7 +52,7 @@ def test_transforms_round_trip():
                                    rtol=0, atol=1e-11)
 
 
-def test_coordinates_are_equation_3():
+def test_coordinates_are_equation_3() -> None:
     x, y, theta = 0.4, -1.3, 0.8
     z2 = x * math.cos(theta) + y * math.sin(theta)
     z3 = x * math.sin(theta) - y * math.cos(theta)
@@ -63,7 +65,7 @@ def test_coordinates_are_equation_3():
     assert uc.wrap_angle(3 * math.pi / 2) == pytest.approx(-math.pi / 2, abs=1e-15)
 
 
-def test_limits_clamp_or_keep_the_direction():
+def test_limits_clamp_or_keep_the_direction() -> None:
     clamp = uc.VelocityLimits(max_speed=1.0, max_turn_rate=2.0)
     np.testing.assert_array_equal(uc.limit([3.0, -1.0], clamp), [1.0, -1.0])
     keep = uc.VelocityLimits(max_speed=1.0, max_turn_rate=2.0, mode=uc.LimitMode.PRESERVE_DIRECTION)
@@ -71,7 +73,7 @@ def test_limits_clamp_or_keep_the_direction():
     np.testing.assert_array_equal(uc.limit([math.nan, 80.0], uc.WrenchLimits()), [0.0, 50.0])
 
 
-def test_differential_drive_round_trips_and_rolls():
+def test_differential_drive_round_trips_and_rolls() -> None:
     drive = uc.DifferentialDrive(uc.DifferentialDriveParams(wheel_radius=0.1, track_width=0.5))
     # Turning on the spot at 1 rad/s: the wheels roll 0.25 m/s in opposite directions.
     np.testing.assert_allclose(drive.wheel_speeds([0.0, 1.0]), [-2.5, 2.5], atol=1e-15)
@@ -92,19 +94,27 @@ def test_differential_drive_round_trips_and_rolls():
     (None, TypeError, "pose must hold real numbers"),
     (np.zeros(3, dtype=complex), TypeError, "pose must hold real numbers, got dtype complex128"),
 ])
-def test_bad_arrays_are_refused_by_argument_name(value, error, words):
+def test_bad_arrays_are_refused_by_argument_name(value: Any, error: type[Exception],
+                                                 words: str) -> None:
     with pytest.raises(error) as info:
         uc.KinematicModel().derivative(value, [0.0, 0.0])
     assert words in str(info.value)
 
 
-def test_any_real_array_like_is_accepted():
+def test_any_real_array_like_is_accepted() -> None:
     expected = uc.to_integrator(np.array([1.0, 2.0, 0.5]))
-    for value in ([1, 2, 0.5], (1.0, 2.0, 0.5), np.array([1, 2, 0.5], dtype=np.float32)):
+    values: tuple[ArrayLike, ...] = ([1, 2, 0.5], (1.0, 2.0, 0.5),
+                                     np.array([1, 2, 0.5], dtype=np.float32))
+    for value in values:
         np.testing.assert_allclose(uc.to_integrator(value), expected, atol=1e-7)
 
 
-def exact_record(mass, linear_drag, inertia, angular_drag, samples=2000, period=0.01):
+Record = tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64],
+               NDArray[np.float64], NDArray[np.float64]]
+
+
+def exact_record(mass: float, linear_drag: float, inertia: float, angular_drag: float,
+                 samples: int = 2000, period: float = 0.01) -> Record:
     """Piecewise-constant commands on m dv/dt = F - d v (and the same in omega), integrated in
     closed form over each held interval."""
     gen = np.random.default_rng(7)
@@ -112,7 +122,7 @@ def exact_record(mass, linear_drag, inertia, angular_drag, samples=2000, period=
     force = np.repeat(gen.uniform(-20, 20, samples // 40 + 1), 40)[:samples]
     torque = np.repeat(gen.uniform(-4, 4, samples // 40 + 1), 40)[:samples]
 
-    def response(u, m, d):
+    def response(u: NDArray[np.float64], m: float, d: float) -> NDArray[np.float64]:
         x = np.zeros(samples)
         for k in range(samples - 1):
             rest = u[k] / d
@@ -123,7 +133,7 @@ def exact_record(mass, linear_drag, inertia, angular_drag, samples=2000, period=
                                                                           angular_drag)
 
 
-def test_identify_dynamics_recovers_the_plant():
+def test_identify_dynamics_recovers_the_plant() -> None:
     t, f, n, v, w = exact_record(14.0, 0.6, 0.79, 0.3)
     fit = uc.identify_dynamics(time=t, force=f, torque=n, speed=list(v), turn_rate=w)
     assert fit.linear.inertia == pytest.approx(14.0, rel=1e-5)
@@ -138,7 +148,7 @@ def test_identify_dynamics_recovers_the_plant():
     assert uc.tune_practical(robot).model.mass == pytest.approx(14.0, rel=1e-5)
 
 
-def test_identify_dynamics_names_what_it_refuses():
+def test_identify_dynamics_names_what_it_refuses() -> None:
     t, f, n, v, w = exact_record(14.0, 0.6, 0.79, 0.3, samples=200)
     with pytest.raises(uc.InvalidParameter) as e:
         uc.identify_dynamics(t, f, n, v[:-1], w)

@@ -2,25 +2,26 @@
 and property."""
 import inspect
 import re
+from typing import Any, Optional
 
 import unicycle_control as uc
 
 
-def test_version_is_the_headers():
+def test_version_is_the_headers() -> None:
     assert re.fullmatch(r"\d+\.\d+\.\d+", uc.__version__)
 
 
-def public(namespace):
+def public(namespace: object) -> list[tuple[str, Any]]:
     return [(name, getattr(namespace, name)) for name in dir(namespace) if not name.startswith("_")]
 
 
-def summary_text(doc):
+def summary_text(doc: Optional[str]) -> str:
     """A docstring without pybind11's signature lines (a function's doc starts with them)."""
     lines = [l for l in (doc or "").strip().split("\n") if not re.match(r"^\w+\(.*\) ->", l)]
     return "\n".join(l for l in lines if l.strip() and l.strip() != "Overloaded function.")
 
 
-def test_every_public_item_is_documented():
+def test_every_public_item_is_documented() -> None:
     assert uc.__doc__
     undocumented = []
     for name, item in public(uc):

@@ -1,19 +1,21 @@
 """Parameter structs: the paper's Table 1 by name, keyword construction, edits that stick, and
 InvalidParameter as a ValueError with the C++ message."""
 import math
+from typing import Any, Callable
+
 
 import pytest
 import unicycle_control as uc
 
 # DeVon & Bretl (IROS 2007), Table 1, typed in from the paper (not read from the library).
-TABLE1 = {
+TABLE1: dict[str, Any] = {
     "mass": 10.0, "inertia": 15.0,
     "kinematic": {"k1": 0.6, "k2": 0.9, "ks": 2.0, "kp": 0.9},
     "dynamic": {"k1": 0.25, "k2": 0.75, "k3": 0.25, "ks1": 0.3, "ks2": 0.4, "kd": 0.5},
 }
 
 
-def test_defaults_are_table_1():
+def test_defaults_are_table_1() -> None:
     k = uc.KinematicControllerParams()
     assert (k.invariant.k1, k.invariant.k2) == (0.6, 0.9)
     assert (k.singularity.ks, k.singularity.kp) == (2.0, 0.9)
@@ -30,16 +32,17 @@ def test_defaults_are_table_1():
     assert k.eta_bar == 3.0 and k.eta_hysteresis == 0.0  # the paper's experiment, its switch
 
 
-def test_keyword_construction_sets_the_named_fields_only():
+def test_keyword_construction_sets_the_named_fields_only() -> None:
     p = uc.KinematicInvariantGains(k2=1.7)
     assert (p.k1, p.k2) == (0.6, 1.7)
     with pytest.raises(TypeError):
-        uc.KinematicInvariantGains(0.6, 0.9)  # keyword-only: no positional same-typed scalars
+        # keyword-only: no positional same-typed scalars (mypy refuses it too)
+        uc.KinematicInvariantGains(0.6, 0.9)  # type: ignore[misc]
     with pytest.raises(TypeError):
-        uc.KinematicInvariantGains(k3=1.0)
+        uc.KinematicInvariantGains(k3=1.0)  # type: ignore[call-arg]
 
 
-def test_nested_and_optional_edits_reach_the_parent():
+def test_nested_and_optional_edits_reach_the_parent() -> None:
     p = uc.VelocityTrackingParams()
     p.controller.invariant.k1 = 1.25
     assert p.controller.invariant.k1 == 1.25
@@ -50,11 +53,12 @@ def test_nested_and_optional_edits_reach_the_parent():
     p.limits = None
     assert p.limits is None
     loop = uc.ControlLoopParams(safety=uc.SafetyGuard())
+    assert loop.safety is not None  # an optional struct: the struct or None
     loop.safety.max_distance_ratio = 2.0
     assert loop.safety.max_distance_ratio == 2.0
 
 
-def test_equality_and_copies_are_by_value():
+def test_equality_and_copies_are_by_value() -> None:
     import copy
     a = uc.PracticalDynamicParams()
     b = copy.deepcopy(a)
@@ -66,7 +70,7 @@ def test_equality_and_copies_are_by_value():
     assert uc.VelocityTrackingParams(limits=uc.WrenchLimits()) != uc.VelocityTrackingParams()
 
 
-def test_repr_names_every_field():
+def test_repr_names_every_field() -> None:
     text = repr(uc.PracticalDynamicParams())
     for name in ("kinematic=", "noise_floor=0.1", "braking_fraction=0.5",
                  "model=DynamicModelParams("):
@@ -95,7 +99,8 @@ def test_repr_names_every_field():
     (lambda: uc.tune_practical(uc.KinematicRobot(control_period=-0.01)),
      "KinematicRobot::control_period", "-0.01"),
 ])
-def test_invalid_parameter_is_a_value_error_naming_field_and_value(make, field, value):
+def test_invalid_parameter_is_a_value_error_naming_field_and_value(make: Callable[[], object],
+                                                                   field: str, value: str) -> None:
     with pytest.raises(ValueError) as info:
         make()
     assert isinstance(info.value, uc.InvalidParameter)
@@ -104,13 +109,13 @@ def test_invalid_parameter_is_a_value_error_naming_field_and_value(make, field, 
     assert str(info.value).startswith(f"unicycle_control: {field} = {value} is invalid (")
 
 
-def test_validate_reports_without_constructing():
+def test_validate_reports_without_constructing() -> None:
     uc.KinematicControllerParams().validate()
     with pytest.raises(uc.InvalidParameter, match="EscapeGains::rate"):
         uc.PracticalKinematicParams(singularity=uc.EscapeGains(rate=0.0)).validate()
 
 
-def test_tuner_keeps_every_rate_within_half_a_period():
+def test_tuner_keeps_every_rate_within_half_a_period() -> None:
     for period in (0.005, 0.01, 0.05, 0.1):
         p = uc.tune_practical(uc.KinematicRobot(control_period=period))
         for rate in (p.invariant.k1, p.invariant.k2, p.singularity.rate):
@@ -121,7 +126,7 @@ def test_tuner_keeps_every_rate_within_half_a_period():
     assert uc.tune_practical(uc.DynamicRobot()) == uc.PracticalDynamicParams()
 
 
-def test_tuner_raises_the_noise_floor_with_the_position_noise():
+def test_tuner_raises_the_noise_floor_with_the_position_noise() -> None:
     # r_f = max(0.1, sqrt(2 k2 (2 sigma) sqrt(T / (2 k1)))): k1 = 2, k2 = 6 for the default robot.
     robot = uc.KinematicRobot(control_period=0.05, position_noise=0.01)
     expected = math.sqrt(2 * 6 * 0.02 * math.sqrt(0.05 / 4))
@@ -131,18 +136,19 @@ def test_tuner_raises_the_noise_floor_with_the_position_noise():
         uc.tune_practical(uc.KinematicRobot(position_noise=0.2))
 
 
-def test_practical_loop_params_stop_on_the_window_mean():
+def test_practical_loop_params_stop_on_the_window_mean() -> None:
     p = uc.practical_loop_params()
     assert p.stop_at_goal and p.settle_updates == 3
     assert p.tolerance.speed == 0.03 and p.tolerance.turn_rate == 0.03
 
 
-def test_driving_first_is_the_default_and_its_fields_are_validated():
+def test_driving_first_is_the_default_and_its_fields_are_validated() -> None:
     g = uc.FlooredInvariantGains()
     assert g.drive_first is True
     assert uc.FlooredInvariantGains().line_eta == uc.EscapeGains().eta_exit
     for name in ("turn_threshold", "line_eta"):
         with pytest.raises(uc.InvalidParameter, match=f"FlooredInvariantGains::{name}"):
-            uc.PracticalKinematicParams(invariant=uc.FlooredInvariantGains(**{name: 0.0})).validate()
+            gains: dict[str, Any] = {name: 0.0}
+            uc.PracticalKinematicParams(invariant=uc.FlooredInvariantGains(**gains)).validate()
     with pytest.raises(TypeError, match="drive_first"):
-        g.drive_first = "yes"
+        g.drive_first = "yes"  # type: ignore[assignment]

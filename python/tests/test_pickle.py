@@ -3,6 +3,7 @@ trajectories come back, equal to what was sent or computed."""
 import inspect
 import multiprocessing
 import pickle
+from typing import Any
 
 import numpy as np
 import pytest
@@ -12,7 +13,7 @@ PARAMETER_STRUCTS = [cls for _, cls in inspect.getmembers(uc, inspect.isclass)
                      if hasattr(cls, "validate")]
 
 
-def test_every_parameter_struct_round_trips():
+def test_every_parameter_struct_round_trips() -> None:
     names = {cls.__name__ for cls in PARAMETER_STRUCTS}
     assert {"DynamicModelParams", "PracticalDynamicParams", "ControlLoopParams",
             "SampledSimulationOptions", "DifferentialDriveParams", "DynamicRobot"} <= names
@@ -26,10 +27,12 @@ def test_every_parameter_struct_round_trips():
     assert back.controller.invariant.k2 == 1.1
 
 
-def test_models_and_controllers_round_trip():
+def test_models_and_controllers_round_trip() -> None:
     state = [0.3, -0.4, 0.2, 0.1, 0.0]
-    for c in (uc.DynamicController(uc.DynamicControllerParams(eta_bar=2.0)),
-              uc.PracticalDynamicController(), uc.TrackedKinematicController()):
+    controllers: tuple[Any, ...] = (uc.DynamicController(uc.DynamicControllerParams(eta_bar=2.0)),
+                                    uc.PracticalDynamicController(),
+                                    uc.TrackedKinematicController())
+    for c in controllers:
         back = pickle.loads(pickle.dumps(c))
         assert back.params == c.params
         np.testing.assert_array_equal(back(state), c(state))
@@ -40,13 +43,13 @@ def test_models_and_controllers_round_trip():
     assert pickle.loads(pickle.dumps(drive)).params == drive.params
 
 
-def run_one(k1):
+def run_one(k1: float) -> uc.Trajectory:
     params = uc.KinematicControllerParams(invariant=uc.KinematicInvariantGains(k1=k1))
     return uc.simulate(uc.KinematicModel(), uc.KinematicController(params), [1.0, 1.0, 0.2],
                        uc.SimulationOptions(dt=0.01, duration=2.0))
 
 
-def test_a_pool_of_workers_gives_what_one_process_gives():
+def test_a_pool_of_workers_gives_what_one_process_gives() -> None:
     gains = [0.3, 0.6, 0.9, 1.2]
     with multiprocessing.get_context("fork").Pool(2) as pool:
         remote = pool.map(run_one, gains)
@@ -65,7 +68,7 @@ BUILT = [uc.KinematicModel(), uc.DynamicModel(uc.DynamicModelParams(mass=12.0, i
 
 
 @pytest.mark.parametrize("thing", BUILT, ids=lambda t: type(t).__name__)
-def test_repr_of_models_and_controllers_rebuilds_them(thing):
+def test_repr_of_models_and_controllers_rebuilds_them(thing: object) -> None:
     text = repr(thing)
     assert text.startswith(type(thing).__name__ + "(")
     again = eval(text, vars(uc))  # noqa: S307 - our own repr, into our own namespace
@@ -74,7 +77,7 @@ def test_repr_of_models_and_controllers_rebuilds_them(thing):
         assert again.params == thing.params
 
 
-def test_repr_of_drive_loop_and_trajectory_say_what_they_hold():
+def test_repr_of_drive_loop_and_trajectory_say_what_they_hold() -> None:
     drive = uc.DifferentialDrive(uc.DifferentialDriveParams(wheel_radius=0.07))
     assert repr(drive).startswith("DifferentialDrive(DifferentialDriveParams(wheel_radius=0.07,")
     loop = uc.ControlLoop(uc.PracticalKinematicParams(), uc.practical_loop_params())
@@ -85,7 +88,7 @@ def test_repr_of_drive_loop_and_trajectory_say_what_they_hold():
     assert repr(run) == f"Trajectory({len(run)} records, t 0..2.0 s, state size 3, switch_count=1)"
 
 
-def test_a_control_loop_refuses_to_pickle_and_says_what_to_send():
+def test_a_control_loop_refuses_to_pickle_and_says_what_to_send() -> None:
     loop = uc.ControlLoop(uc.DynamicControllerParams(), uc.ControlLoopParams(settle_updates=2))
     loop.set_goal([1.0, 0.0, 0.0])
     with pytest.raises(TypeError, match=r"loop\.controller\.params, loop\.params and loop\.goal"):

@@ -5,8 +5,10 @@ import math
 import os
 import re
 import subprocess
+from typing import Any
 
 import numpy as np
+from numpy.typing import NDArray
 import pytest
 import unicycle_control as uc
 
@@ -14,11 +16,15 @@ START = [0.0, 2.0, 0.0, 0.0, 0.0]  # Section IV: parallel parking from (0, 2, 0)
 COLUMNS = ("t", "x", "y", "theta", "v", "omega", "F", "N", "mode")
 
 
-def run_example(binary, work_dir, name, *args):
+Columns = dict[str, NDArray[np.float64]]
+
+
+def run_example(binary: str, work_dir: str, name: str,
+                *args: str) -> tuple[str, dict[str, Columns]]:
     path = os.path.join(work_dir, name)
     result = subprocess.run([binary, "--csv", path, *args], capture_output=True, text=True,
                             check=True)
-    columns = {}
+    columns: dict[str, dict[str, list[float]]] = {}
     with open(path, newline="") as f:
         for row in csv.DictReader(f):
             run = columns.setdefault(row["controller"], {c: [] for c in COLUMNS})
@@ -29,22 +35,23 @@ def run_example(binary, work_dir, name, *args):
     return result.stdout, arrays
 
 
-def summary(stdout, controller):
+def summary(stdout: str, controller: str) -> tuple[int, str, str]:
     """The example's 'switches N at t = ...' and 'settling time' lines for one controller."""
     block = stdout.split("\n" + controller, 1)[1].split("\n\n")[0]
     switches = re.search(r"switches\s+(\d+) at t = (.*) s\n", block)
     settling = re.search(r"settling time\s+([0-9.]+) s", block)
+    assert switches and settling, block
     return int(switches.group(1)), switches.group(2), settling.group(1)
 
 
-def settling_time(trajectory, band=0.02):
+def settling_time(trajectory: uc.Trajectory, band: float = 0.02) -> float:
     """As the example defines it: the last time the distance exceeds 2 % of the initial one."""
     distance = np.hypot(trajectory.state[:, 0], trajectory.state[:, 1])
     outside = np.nonzero(distance > band * distance[0])[0]
-    return max(0.0, trajectory.t[outside[-1]])
+    return max(0.0, float(trajectory.t[outside[-1]]))
 
 
-def assert_same_run(trajectory, example):
+def assert_same_run(trajectory: uc.Trajectory, example: Columns) -> None:
     assert trajectory.state.shape == (len(example["t"]), 5)
     np.testing.assert_allclose(trajectory.t, example["t"], rtol=0, atol=1e-12)
     for j, c in enumerate(("x", "y", "theta", "v", "omega")):
@@ -54,14 +61,14 @@ def assert_same_run(trajectory, example):
     np.testing.assert_array_equal(trajectory.law, example["mode"])
 
 
-def parking_controllers():
+def parking_controllers() -> dict[str, Any]:
     constrained = uc.VelocityTrackingParams(limits=uc.WrenchLimits(max_force=50.0, max_torque=50.0))
     return {"kinematic": uc.TrackedKinematicController(uc.VelocityTrackingParams()),
             "constrained": uc.TrackedKinematicController(constrained),
             "dynamic": uc.DynamicController(uc.DynamicControllerParams(eta_bar=3.0))}
 
 
-def test_parking_matches_the_cpp_example(parking_binary, work_dir):
+def test_parking_matches_the_cpp_example(parking_binary: str, work_dir: str) -> None:
     stdout, example = run_example(parking_binary, work_dir, "parking.csv", "--duration", "30")
     model = uc.DynamicModel(uc.DynamicModelParams(mass=10.0, inertia=15.0))
     for name, controller in parking_controllers().items():
@@ -75,7 +82,7 @@ def test_parking_matches_the_cpp_example(parking_binary, work_dir):
         assert np.all(run.status == int(uc.LoopStatus.RUNNING))
 
 
-def test_sampled_parking_matches_the_cpp_example(parking_binary, work_dir):
+def test_sampled_parking_matches_the_cpp_example(parking_binary: str, work_dir: str) -> None:
     stdout, example = run_example(parking_binary, work_dir, "sampled.csv", "--controller",
                                   "dynamic", "--control-period", "0.01", "--duration", "30")
     loop = uc.ControlLoop(uc.DynamicControllerParams())
@@ -89,7 +96,7 @@ def test_sampled_parking_matches_the_cpp_example(parking_binary, work_dir):
     assert_same_run(run, example["dynamic"])
 
 
-def test_kinematic_invariant_closed_loop_is_exponential():
+def test_kinematic_invariant_closed_loop_is_exponential() -> None:
     # docs/derivations.md, section 5, law (6): r = r0 exp(-k1 t), x3 = x3(0) exp(-k2 t) exactly.
     start = uc.pose_from_integrator([0.8, -0.6, 0.5])  # r0 = 1, eta = 0.5 < eta_bar
     run = uc.simulate(uc.KinematicModel(), uc.KinematicController(), start,
@@ -106,7 +113,7 @@ def test_kinematic_invariant_closed_loop_is_exponential():
     assert np.all(np.diff(lyapunov) < 0)
 
 
-def test_dynamic_invariant_closed_loop_is_the_damped_oscillator():
+def test_dynamic_invariant_closed_loop_is_the_damped_oscillator() -> None:
     # docs/derivations.md, section 6, law (8): x3'' + k2 x3' + k3 x3 = 0; at rest x3'(0) = 0.
     k2, k3 = 0.75, 0.25
     start = np.r_[uc.pose_from_integrator([0.8, -0.6, 0.5]), 0.0, 0.0]
@@ -122,7 +129,7 @@ def test_dynamic_invariant_closed_loop_is_the_damped_oscillator():
     np.testing.assert_allclose(x3, expected, rtol=0, atol=1e-9)
 
 
-def test_arrays_have_their_shapes_and_types():
+def test_arrays_have_their_shapes_and_types() -> None:
     run = uc.simulate(uc.KinematicModel(), uc.PracticalKinematicController(), [1.0, 1.0, 0.5],
                       uc.SimulationOptions(dt=0.01, duration=1.0))
     assert len(run) == 101 and run.t.shape == (101,) and run.state.shape == (101, 3)
@@ -131,9 +138,9 @@ def test_arrays_have_their_shapes_and_types():
     np.testing.assert_allclose(run.t, np.arange(101) * 0.01, rtol=0, atol=1e-12)
 
 
-def test_wrong_pairs_and_arrays_are_refused():
+def test_wrong_pairs_and_arrays_are_refused() -> None:
     with pytest.raises(TypeError):  # a kinematic controller on the dynamic model
-        uc.simulate(uc.DynamicModel(), uc.KinematicController(), START)
+        uc.simulate(uc.DynamicModel(), uc.KinematicController(), START)  # type: ignore[call-overload]
     with pytest.raises(ValueError, match=r"initial must have shape \(5,\), got \(3,\)"):
         uc.simulate(uc.DynamicModel(), uc.DynamicController(), [0.0, 2.0, 0.0])
     with pytest.raises(TypeError, match="initial must hold real numbers"):
@@ -146,7 +153,7 @@ def test_wrong_pairs_and_arrays_are_refused():
                             uc.SampledSimulationOptions(control_period=0.01, physics_dt=0.02))
 
 
-def test_hooks_are_called_and_checked():
+def test_hooks_are_called_and_checked() -> None:
     options = uc.SampledSimulationOptions(control_period=0.01, duration=5.0)
     plain = uc.simulate_sampled(uc.KinematicModel(), uc.ControlLoop(uc.PracticalKinematicParams()),
                                 [1.0, 1.0, 0.0], options)
@@ -167,7 +174,7 @@ def test_hooks_are_called_and_checked():
                             measure=lambda t, x: 1 / 0)
 
 
-def test_practical_loop_reaches_the_goal_under_noise():
+def test_practical_loop_reaches_the_goal_under_noise() -> None:
     rng = np.random.default_rng(3)
     reached = 0
     for _ in range(20):
