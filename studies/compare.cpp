@@ -42,7 +42,7 @@ constexpr const char* kSummaryHeader =
     "max_command_ratio";
 constexpr const char* kRunHeader =
     "index,robot,controller,start,x0,y0,theta0,reached,reach_time,excursion_ratio,"
-    "max_turn_rate,winding_turns,switches,final_error,held,cause,t_bound";
+    "max_turn_rate,winding_turns,switches,final_error,held,cause,t_bound,command_ratio";
 
 // With --plant: the plant's own columns, after the others.
 constexpr const char* kPlantSummaryColumns = ",wheel_slip_max,saturated_pct";
@@ -57,6 +57,7 @@ struct Options {
   unsigned threads = std::max(1U, std::thread::hardware_concurrency());
   long shard = 0, shards = 1;
   std::string summary, csv, paths;
+  std::string summarize;  // --summarize: a per-run CSV to summarise instead of running
   int progress = -1;
   std::shared_ptr<const studies::PlantFactory> plant;  // --plant: null for the model's RK4
 };
@@ -218,6 +219,13 @@ Options parse(int argc, char** argv) {
   cli::add_shard(app, o.shard, o.shards, 1e6, "run only starts k with k mod n = i (default: 0/1)");
   app.add_option("--summary", o.summary, "one row per controller, the columns of the table");
   app.add_option("--csv", o.csv, "one row per run and controller (merge shards with sweep merge)");
+  app.add_option("--summarize", o.summarize,
+                 "summarise the runs of a per-run CSV (the shards of a run with these flags, "
+                 "merged by sweep merge) instead of running them: --summary and the table as "
+                 "the unsharded run gives them, byte for byte")
+      ->check(CLI::ExistingFile)
+      ->excludes("--csv")
+      ->excludes("--shard");
   app.add_option("--paths", o.paths,
                  "the paths (t, x, y, theta at 10 Hz) of each controller's three worst runs");
   std::string plant = "model";
@@ -293,7 +301,7 @@ struct Tally {
   streaming::PrintedQuantiles final_error{"%.3g"};
   streaming::PrintedQuantiles bound{"%.2f"};  // the start's rotate-drive-rotate time
   double excursion = 0, turn_rate = 0, winding = 0, command_ratio = 0;
-  double wheel_slip = 0, saturated = 0;  // an external plant's: max, and the sum of the shares
+  double wheel_slip = 0, saturated_pct = 0;  // an external plant's: max, and the sum of 100 shares
   long reached = 0, held = 0;
   // Worst first: not reached, then the largest final error, then the largest excursion; ties in
   // start order (a stable sort of all runs would give the same three).
@@ -309,7 +317,7 @@ struct Tally {
     turn_rate = std::max(turn_rate, r.turn_rate);
     winding = std::max(winding, r.winding);
     wheel_slip = std::max(wheel_slip, r.wheel_slip);
-    saturated += r.saturated;
+    saturated_pct += 100 * r.saturated;
     reached += r.reached ? 1 : 0;
     held += r.held ? 1 : 0;
     const auto worse = [](const Outcome& x, const Outcome& y) {
@@ -324,6 +332,61 @@ struct Tally {
   }
 };
 
+// --summarize: the tallies of the runs in a per-run CSV, as compare() makes them while it runs.
+// The CSV holds every value a tally reads exactly (%.17g, or the %.2f the tally rounds to), and
+// rows in index order give the same order of add() as a run does; a row set that is not every
+// start of every controller exactly once is refused, naming what is missing.
+void summarize_runs(const Options& o, std::vector<Tally>& tallies) {
+  std::ifstream in(o.summarize);
+  std::string line;
+  const std::string header = std::string(kRunHeader) + (o.plant ? kPlantRunColumns : "");
+  if (!std::getline(in, line) || line != header) {
+    cli::fail("--summarize: " + o.summarize + " is not a per-run CSV of these flags (header " +
+              line + ")");
+  }
+  const long nc = static_cast<long>(o.controllers.size());
+  long expected = 0;
+  while (std::getline(in, line)) {
+    std::vector<std::string> f;
+    std::stringstream fields(line);
+    for (std::string cell; std::getline(fields, cell, ',');) f.push_back(cell);
+    if (!line.empty() && line.back() == ',') f.emplace_back();
+    const std::size_t columns = o.plant ? 20 : 18;
+    if (f.size() != columns) cli::fail("--summarize: a row of " + o.summarize + ": " + line);
+    const long index = std::stol(f[0]);
+    if (index != expected) {
+      cli::fail("--summarize: " + o.summarize + " has run " + f[0] + " where run " +
+                std::to_string(expected) + " belongs (a shard missing or repeated)");
+    }
+    const long c = index % nc, s = index / nc;
+    if (f[2] != o.controllers[static_cast<std::size_t>(c)]->name || std::stol(f[3]) != s) {
+      cli::fail("--summarize: run " + f[0] + " is " + f[2] + " from start " + f[3] +
+                ", not what these flags give");
+    }
+    Outcome r;
+    r.reached = f[7] == "1";
+    r.reach_time = std::strtod(f[8].c_str(), nullptr);
+    r.excursion = std::strtod(f[9].c_str(), nullptr);
+    r.turn_rate = std::strtod(f[10].c_str(), nullptr);
+    r.winding = std::strtod(f[11].c_str(), nullptr);
+    r.switches = std::stol(f[12]);
+    r.final_error = std::strtod(f[13].c_str(), nullptr);
+    r.held = f[14] == "1";
+    r.cause = f[15];
+    r.command_ratio = std::strtod(f[17].c_str(), nullptr);
+    if (o.plant) {
+      r.wheel_slip = std::strtod(f[18].c_str(), nullptr);
+      r.saturated = std::strtod(f[19].c_str(), nullptr) / 100;
+    }
+    tallies[static_cast<std::size_t>(c)].add(s, r, std::strtod(f[16].c_str(), nullptr));
+    ++expected;
+  }
+  if (expected != o.samples * nc) {
+    cli::fail("--summarize: " + o.summarize + " has " + std::to_string(expected) + " of the " +
+              std::to_string(o.samples * nc) + " runs of these flags (a shard missing)");
+  }
+}
+
 int compare(const Options& o) {
   const long starts = o.shard < o.samples ? (o.samples - o.shard + o.shards - 1) / o.shards : 0;
   const auto start_of = [&](long s) { return o.shard + s * o.shards; };
@@ -337,36 +400,41 @@ int compare(const Options& o) {
     csv.emplace(o.csv, "--csv");
     csv->stream() << kRunHeader << (o.plant ? kPlantRunColumns : "") << '\n';
   }
-  streaming::ProgressBar bar(progress, starts * nc, done, "runs");
-  // Run i is start i / nc with controller i % nc; rows go out in that order as they complete.
-  streaming::ordered_parallel<Outcome>(
-      starts * nc, o.threads,
-      [&](long i) {
-        return run_controller(o, *o.controllers[static_cast<std::size_t>(i % nc)],
-                              start_of(i / nc));
-      },
-      [&](long i, const Outcome& r) {
-        const long s = start_of(i / nc), c = i % nc;
-        const uc::Posed start = start_pose(o, s);
-        const double t_bound = studies::time_bound(o.robot, start);
-        tallies[static_cast<std::size_t>(c)].add(s, r, t_bound);
-        if (!csv) return;
-        char row[512];
-        std::snprintf(row, sizeof row,
-                      "%ld,%s,%s,%ld,%.9g,%.9g,%.9g,%d,%.2f,%.6g,%.6g,%.6g,%ld,%.6g,%d,%s,%.2f",
-                      s * nc + c, robot, o.controllers[static_cast<std::size_t>(c)]->name, s,
-                      start[0], start[1], start[2], r.reached ? 1 : 0, r.reach_time, r.excursion,
-                      r.turn_rate, r.winding, r.switches, r.final_error, r.held ? 1 : 0,
-                      r.cause.c_str(), t_bound);
-        csv->stream() << row;
-        if (o.plant) {
-          std::snprintf(row, sizeof row, ",%.4g,%.4g", r.wheel_slip, 100 * r.saturated);
+  if (!o.summarize.empty()) {
+    summarize_runs(o, tallies);
+  } else {
+    streaming::ProgressBar bar(progress, starts * nc, done, "runs");
+    // Run i is start i / nc with controller i % nc; rows go out in that order as they complete.
+    streaming::ordered_parallel<Outcome>(
+        starts * nc, o.threads,
+        [&](long i) {
+          return run_controller(o, *o.controllers[static_cast<std::size_t>(i % nc)],
+                                start_of(i / nc));
+        },
+        [&](long i, const Outcome& r) {
+          const long s = start_of(i / nc), c = i % nc;
+          const uc::Posed start = start_pose(o, s);
+          const double t_bound = studies::time_bound(o.robot, start);
+          tallies[static_cast<std::size_t>(c)].add(s, r, t_bound);
+          if (!csv) return;
+          char row[512];
+          std::snprintf(row, sizeof row,
+                        "%ld,%s,%s,%ld,%.9g,%.9g,%.9g,%d,%.2f,%.17g,%.17g,%.17g,%ld,%.17g,%d,%s,"
+                        "%.2f,%.17g",
+                        s * nc + c, robot, o.controllers[static_cast<std::size_t>(c)]->name, s,
+                        start[0], start[1], start[2], r.reached ? 1 : 0, r.reach_time, r.excursion,
+                        r.turn_rate, r.winding, r.switches, r.final_error, r.held ? 1 : 0,
+                        r.cause.c_str(), t_bound, r.command_ratio);
           csv->stream() << row;
-        }
-        csv->stream() << '\n';
-      },
-      done);
-  bar.finish();
+          if (o.plant) {
+            std::snprintf(row, sizeof row, ",%.17g,%.17g", r.wheel_slip, 100 * r.saturated);
+            csv->stream() << row;
+          }
+          csv->stream() << '\n';
+        },
+        done);
+    bar.finish();
+  }
 
   std::ostringstream summary;
   summary << kSummaryHeader << (o.plant ? kPlantSummaryColumns : "") << '\n';
@@ -411,7 +479,7 @@ int compare(const Options& o) {
                   ratio_text, t.command_ratio);
     summary << row;
     if (o.plant) {
-      std::snprintf(row, sizeof row, ",%.4g,%.2f", t.wheel_slip, 100 * t.saturated / n);
+      std::snprintf(row, sizeof row, ",%.4g,%.2f", t.wheel_slip, t.saturated_pct / n);
       summary << row;
     }
     summary << '\n';
@@ -427,7 +495,7 @@ int compare(const Options& o) {
     for (long c = 0; c < nc; ++c) {
       const Tally& t = tallies[static_cast<std::size_t>(c)];
       std::printf("%-14s %9.4g %6.2f%%\n", o.controllers[static_cast<std::size_t>(c)]->name,
-                  t.wheel_slip, 100 * t.saturated / static_cast<double>(starts));
+                  t.wheel_slip, t.saturated_pct / static_cast<double>(starts));
     }
   }
   std::printf("t90_bound (rotate-drive-rotate within the limits): %s s\n",

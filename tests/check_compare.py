@@ -80,6 +80,27 @@ def main():
         r = run(sweep, "merge", merged, *shards)
         check(r.returncode == 0, f"{robot}: merge exit {r.returncode}: {r.stderr}")
         check(open(merged, "rb").read() == open(runs, "rb").read(), f"{robot}: merged != whole")
+        # --summarize: the merged runs' summary and table are the whole run's, byte for byte.
+        again = path(f"{robot}-summarized.csv")
+        r = run(compare, "--robot", robot, "--samples", "24", "--duration", "20",
+                "--progress", "off", "--summarize", merged, "--summary", again)
+        check(r.returncode == 0, f"{robot}: --summarize exit {r.returncode}: {r.stderr}")
+        check(open(again, "rb").read() == open(summary, "rb").read(),
+              f"{robot}: summarized != whole")
+        whole = run(compare, "--robot", robot, "--samples", "24", "--duration", "20",
+                    "--threads", "2", "--progress", "off")
+        check(r.stdout == whole.stdout, f"{robot}: --summarize table differs:\n{r.stdout}")
+        # ... and a set that is not every run exactly once is refused by name.
+        for rows_kept, words in ((lambda k: k != 7, "has run 8 where run 7 belongs"),
+                                 (lambda k: k < 30, "has 30 of the")):
+            cut = path(f"{robot}-cut.csv")
+            with open(merged) as f, open(cut, "w") as out:
+                lines = f.readlines()
+                out.write(lines[0])
+                out.writelines(l for k, l in enumerate(lines[1:]) if rows_kept(k))
+            r = run(compare, "--robot", robot, "--samples", "24", "--duration", "20",
+                    "--progress", "off", "--summarize", cut, "--summary", again)
+            check(r.returncode == 2 and words in r.stderr, f"{robot}: cut set: {r.stderr}")
     # Start families: lateral starts are beside the goal at its heading, within --radius; near
     # and far starts lie in their annuli; away starts face away from the goal's heading. The
     # per-run t_bound is the rotate-drive-rotate time computed here from the start alone.
