@@ -9,6 +9,7 @@
 #include <tuple>
 #include <type_traits>
 
+#include "docking_robots.hpp"
 #include "test_support.hpp"
 #include "unicycle_control/docking_loop.hpp"
 #include "unicycle_control/dynamic_model.hpp"
@@ -25,13 +26,8 @@ namespace {
 using test_support::kDegree;
 using test_support::kPi;
 
-PracticalKinematicParamsd kinematic_params() {
-  KinematicRobotd robot;
-  robot.max_speed = 0.25;
-  robot.max_turn_rate = 0.75;
-  robot.control_period = 0.02;
-  return tune_practical(robot);
-}
+using docking_robots::dynamic_params;
+using docking_robots::kinematic_params;
 
 ControlLoopParamsd docking_loop_params() {
   ControlLoopParamsd p = practical_loop_params<double>();
@@ -231,15 +227,7 @@ DockRun dock_from(const Posed& dock, const Posed& start, bool backward) {
   d.direction = backward ? DockDirection::kBackward : DockDirection::kForward;
   typename Controller::Params params;
   if constexpr (kDynamic) {
-    DynamicRobotd robot;
-    robot.model.mass = 20;
-    robot.model.inertia = 0.8;
-    robot.max_force = 20;
-    robot.max_torque = 4;
-    robot.max_speed = 0.25;
-    robot.max_turn_rate = 0.75;
-    robot.control_period = 0.02;
-    params = tune_practical(robot);
+    params = dynamic_params();
   } else {
     params = kinematic_params();
   }

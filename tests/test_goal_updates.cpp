@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "docking_robots.hpp"
 #include "test_support.hpp"
 #include "unicycle_control/control_loop.hpp"
 #include "unicycle_control/dynamic_controller.hpp"
@@ -65,25 +66,8 @@ std::vector<Record<typename Model::State, typename Model::Input>> run(
   return simulate_sampled(model, loop, x0, options);
 }
 
-PracticalKinematicParamsd kinematic_params() {
-  KinematicRobotd robot;
-  robot.max_speed = 0.25;
-  robot.max_turn_rate = 0.75;
-  robot.control_period = 0.02;
-  return tune_practical(robot);
-}
-
-PracticalDynamicParamsd dynamic_params() {
-  DynamicRobotd robot;
-  robot.model.mass = 20;
-  robot.model.inertia = 0.8;
-  robot.max_force = 20;
-  robot.max_torque = 4;
-  robot.max_speed = 0.25;
-  robot.max_turn_rate = 0.75;
-  robot.control_period = 0.02;
-  return tune_practical(robot);
-}
+using docking_robots::dynamic_params;
+using docking_robots::kinematic_params;
 
 }  // namespace
 
