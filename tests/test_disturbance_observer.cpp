@@ -18,6 +18,7 @@
 #include "unicycle_control/practical_tuning.hpp"
 #include "unicycle_control/rk4.hpp"
 #include "unicycle_control/sampled_simulation.hpp"
+#include "unicycle_control/transforms.hpp"
 
 using namespace unicycle_control;
 
@@ -226,6 +227,30 @@ TEST_CASE("practical dynamic reference is the kinematic law where no braking bou
     const Velocityd reference = c.reference(DynamicStated(pose[0], pose[1], 0, 0, 0)).input;
     CHECK(reference[0] == Approx(expected[0]).margin(1e-12));
     CHECK(reference[1] == Approx(expected[1]).margin(1e-12));
+  }
+}
+
+TEST_CASE("practical dynamic reference from beside the goal keeps the opening bound",
+          "[practical][observer]") {
+  // Beside the goal at its heading (z2 = 0 exactly) a move along the heading does not close the
+  // distance (v z2 = 0, not < 0): |v| is held to sqrt(2 a eps max(d, 1 m)), the bound for moving
+  // away, along the kinematic law's direction. The law's own |v| is above it here and its |w|
+  // (not turning back, x1 = 0) within the turn rate.
+  const PracticalDynamicParamsd p = tune_practical(DynamicRobotd{});
+  const PracticalDynamicControllerd c(p);
+  const PracticalKinematicControllerd kinematic(p.kinematic);
+  const double a = p.braking_fraction * p.max_force / p.model.mass;
+  const double opening = std::sqrt(2 * a * p.outward_fraction * 1.0);  // d < 1 m
+  for (const double side : {0.3, -0.3, 0.5}) {
+    INFO("side " << side);
+    const Posed pose(0, side, 0);
+    REQUIRE(to_power_form(pose)[1] == 0.0);
+    const Velocityd wanted = kinematic.compute(pose).input;
+    REQUIRE(std::abs(wanted[0]) > opening);
+    const Velocityd reference = c.reference(DynamicStated(0, side, 0, 0, 0)).input;
+    const double scale = opening / std::abs(wanted[0]);
+    CHECK(reference[0] == Approx(scale * wanted[0]).margin(1e-12));
+    CHECK(reference[1] == Approx(scale * wanted[1]).margin(1e-12));
   }
 }
 

@@ -177,6 +177,22 @@ TEST_CASE("docking takes goal updates until the last stretch then holds the goal
   CHECK(loop.phase() == DockingPhase::kApproach);
 }
 
+TEST_CASE("the last stretch starts at the freeze distance itself", "[docking]") {
+  // freeze_distance is where the goal stops taking updates: a robot exactly that far out holds
+  // it (the boundary belongs to the last stretch).
+  DockingParamsd d;
+  d.freeze_distance = 0.1;
+  d.contact_speed = std::numeric_limits<double>::infinity();
+  KinematicDocking loop(kinematic_params(), docking_loop_params(), d);
+  loop.perceive(Posed(0, 0, 0), 0.01, 0.01, 0);
+  loop.update(0, Posed(-0.1, 0, 0));  // on the axis, 0.1 m out
+  REQUIRE(loop.phase() == DockingPhase::kInsertion);
+  const Posed held = loop.loop().goal();
+  CHECK(loop.perceive(Posed(0.003, 0.002, 0), 0.002, 0.01, 0.1) == GoalUpdate::kUpdated);
+  CHECK(loop.loop().goal() == held);
+  CHECK_FALSE(loop.dock() == held);  // the estimate moved; the goal did not
+}
+
 TEST_CASE("docking takes a measurement stamped as the last one", "[docking]") {
   // Two sensors (or two features) seen in one frame: the same stamp, neither older.
   KinematicDocking loop(kinematic_params(), docking_loop_params());

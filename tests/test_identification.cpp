@@ -235,3 +235,17 @@ TEST_CASE("identify dynamics refuses a record it cannot fit and names the field"
   }
   CHECK(field_of(good) == "(accepted)");
 }
+
+TEST_CASE("identify dynamics says a channel that never moves is not excited") {
+  // Force applied, the speed zero throughout (a robot held against a wall): two of the three
+  // columns are zero, which the column scaling must leave zero rather than divide by.
+  ExcitationRecordd r = record(Plant{}, {});
+  r.speed.setZero();
+  try {
+    identify_dynamics(r);
+    FAIL("a record with no motion was fitted");
+  } catch (const InvalidParameter& e) {
+    CHECK(e.field() == "ExcitationRecord::force");
+    CHECK_THAT(e.what(), Catch::Contains("does not excite the channel"));
+  }
+}

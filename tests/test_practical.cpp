@@ -161,6 +161,15 @@ TEST_CASE("escape law grows r and never grows the magnitude of x3", "[practical]
     CHECK(p[0] * p[1] * x[2] >= 0);  // at p, x1 x2 has the sign of x3
   }
   CHECK(turned > 1000);  // the across term acts on most states, not only the radial one
+  // Down to the smallest normal r² (x = (2^-511, 0, x3): r² = 2^-1022 exactly) the escape is
+  // still radial and across, ṙ = k_e (ρ − r); only below it, where r² is subnormal, is the state
+  // taken as on D∞.
+  {
+    const IntegratorStated edge(std::ldexp(1.0, -511), 0, 3.0);
+    REQUIRE(edge[0] * edge[0] == std::numeric_limits<double>::min());
+    const IntegratorInputd u = EscapeLawd::evaluate(g, edge);
+    CHECK(r_rate(edge, u) == Approx(g.rate * (3.0 / g.eta_exit)).epsilon(1e-12));
+  }
   // x̂ along ±p exactly (no turn either way): the nearer side, p or −p.
   const double x3 = g.eta_exit * std::sqrt(2.0);  // ρ = √2: a = b = 1 up to rounding
   const double rho = x3 / g.eta_exit, a = std::min(rho / std::sqrt(2.0), g.max_heading_change);
