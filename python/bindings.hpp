@@ -6,6 +6,8 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <unicycle_control/error.hpp>
+
 #include <Eigen/Core>
 #include <optional>
 #include <stdexcept>
@@ -57,6 +59,73 @@ Eigen::Matrix<double, N, 1> vector_arg(const py::handle& value, const char* name
   if constexpr (N == Eigen::Dynamic) vector.resize(view.shape(0));
   for (Eigen::Index i = 0; i < vector.size(); ++i) vector[i] = view(i);
   return vector;
+}
+
+/// An InvalidParameter with the field's Python path as well: where in the arguments the rejected
+/// field is ("PracticalDynamicParams.kinematic.invariant.k1"), for `InvalidParameter.path`.
+class InvalidParameterAt : public InvalidParameter {
+ public:
+  InvalidParameterAt(const InvalidParameter& error, std::string path)
+      : InvalidParameter(error), path_(std::move(path)) {}
+  const std::string& path() const noexcept { return path_; }
+
+ private:
+  std::string path_;
+};
+
+/// The Python paths in @p object (a bound parameter struct named @p prefix, or one reached
+/// through its struct-valued properties) of an object of type Struct with the member of the C++
+/// field @p field ("Struct::member"): into @p refused the first whose own validate() refuses that
+/// field, into @p any the first at all.
+inline void find_field(const py::handle& object, const std::string& field,
+                       const std::string& prefix, std::string& refused, std::string& any,
+                       int depth = 0) {
+  const auto split = field.find("::");
+  if (!refused.empty() || object.is_none() || split == std::string::npos || depth > 8 ||
+      !py::hasattr(object, "_validate_fields")) {
+    return;
+  }
+  const std::string type_name = field.substr(0, split), member = field.substr(split + 2);
+  const py::handle type = py::type::handle_of(object);
+  if (py::str(type.attr("__name__")).cast<std::string>() == type_name &&
+      py::hasattr(object, member.c_str())) {
+    if (any.empty()) any = prefix + "." + member;
+    try {
+      object.attr("_validate_fields")();  // the struct's own validate(), without this search
+    } catch (py::error_already_set& e) {
+      if (py::hasattr(e.value(), "field") &&
+          py::str(e.value().attr("field")).cast<std::string>() == field) {
+        refused = prefix + "." + member;
+        return;
+      }
+    }
+  }
+  const py::handle property = py::module_::import("builtins").attr("property");
+  for (const py::handle name : py::reinterpret_steal<py::list>(PyObject_Dir(type.ptr()))) {
+    const std::string attribute = py::str(name).cast<std::string>();
+    if (attribute.empty() || attribute[0] == '_' || !py::isinstance(type.attr(name), property)) {
+      continue;
+    }
+    find_field(object.attr(name), field, prefix + "." + attribute, refused, any, depth + 1);
+  }
+}
+
+/// @p call(), with an InvalidParameter it throws given the Python path of its field within
+/// @p roots (each named as the caller passed it): where a struct refuses it, else where one has it.
+template <typename F>
+decltype(auto) naming_path(std::initializer_list<std::pair<py::object, std::string>> roots,
+                           F&& call) {
+  try {
+    return call();
+  } catch (const InvalidParameterAt&) {
+    throw;
+  } catch (const InvalidParameter& e) {
+    std::string refused, any;
+    for (const auto& [root, name] : roots) find_field(root, e.field(), name, refused, any);
+    if (!refused.empty()) throw InvalidParameterAt(e, refused);
+    if (!any.empty()) throw InvalidParameterAt(e, any);
+    throw;
+  }
 }
 
 /// A fixed-size vector as a new 1-D float64 array.
@@ -196,8 +265,12 @@ py::class_<T>& def_fields(py::class_<T>& cls, const Field<T, Ms>&... fields) {
         ((t.*(fields.member) = state[i++].template cast<Ms>()), ...);
         return t;
       }));
+  cls.def("_validate_fields", [](const T& self) { self.validate(); });
   cls.def(
-      "validate", [](const T& self) { self.validate(); },
+      "validate",
+      [type_name](const T& self) {
+        naming_path({{py::cast(self), type_name}}, [&self] { self.validate(); });
+      },
       "Raises InvalidParameter (a ValueError) naming the first field out of range.");
   return cls;
 }

@@ -23,7 +23,11 @@ template <typename Controller>
 py::class_<Controller> bind_controller(py::module_& m, const char* name, const char* doc) {
   using Params = typename Controller::Params;
   py::class_<Controller> cls(m, name, doc);
-  cls.def(py::init<const Params&>(), py::arg("params") = Params{},
+  cls.def(py::init([](const Params& params) {
+            return naming_path({{py::cast(params), "params"}},
+                               [&params] { return Controller(params); });
+          }),
+          py::arg("params") = Params{},
           "Raises InvalidParameter (a ValueError) naming the first invalid field.")
       .def(
           "compute",
@@ -104,8 +108,12 @@ auto on_loop(F f) {
 template <typename Controller>
 AnyLoop make_loop(const typename Controller::Params& params, const ControlLoopParamsd& loop,
                   const std::optional<typename Controller::Limits>& limits) {
-  return AnyLoop{
-      decltype(AnyLoop::loop)(std::in_place_type<ControlLoop<Controller>>, params, loop, limits)};
+  return naming_path(
+      {{py::cast(params), "controller"}, {py::cast(loop), "params"}, {py::cast(limits), "limits"}},
+      [&] {
+        return AnyLoop{decltype(AnyLoop::loop)(std::in_place_type<ControlLoop<Controller>>, params,
+                                               loop, limits)};
+      });
 }
 
 template <typename Controller>

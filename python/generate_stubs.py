@@ -124,7 +124,9 @@ def with_module(text, module):
     text = "\n".join(out) + "\n"
     # stubgen leaves out the exception's attribute, the submodule and the version
     text = text.replace("class InvalidParameter(ValueError): ...",
-                        "class InvalidParameter(ValueError):\n    field: str")
+                        "class InvalidParameter(ValueError):\n    field: str\n    path: str")
+    # the bindings' own helper (the path search calls it), not for users
+    text = re.sub(r"\n    def _validate_fields\(self\) -> None: \.\.\.", "", text)
     constants = sorted(c for c in dir(module.table1) if not c.startswith("_"))
     text += "\nclass _Table1:\n    \"\"\"Table 1's values (the submodule unicycle_control.table1).\"\"\"\n"
     text += "".join(f"    {c}: float\n" for c in constants)

@@ -38,7 +38,11 @@ void bind_models(py::module_& m) {
                                     "The dynamic unicycle (2): state (x, y, theta, v, omega), "
                                     "input (F, N), mass m and inertia I.");
   dynamic
-      .def(py::init<const DynamicModelParamsd&>(), py::arg("params") = DynamicModelParamsd{},
+      .def(py::init([](const DynamicModelParamsd& params) {
+             return naming_path({{py::cast(params), "params"}},
+                                [&] { return DynamicModeld(params); });
+           }),
+           py::arg("params") = DynamicModelParamsd{},
            "Raises InvalidParameter if m or I is not positive.")
       .def(
           "derivative",
@@ -78,7 +82,9 @@ void bind_models(py::module_& m) {
   py::class_<DD>(m, "DifferentialDrive",
                  "Wheel speeds and torques of a differential drive, to and from (v, omega) and "
                  "(F, N); entries are (left, right).")
-      .def(py::init<const DifferentialDriveParamsd&>(),
+      .def(py::init([](const DifferentialDriveParamsd& params) {
+             return naming_path({{py::cast(params), "params"}}, [&] { return DD(params); });
+           }),
            py::arg("params") = DifferentialDriveParamsd{},
            "Raises InvalidParameter if a field is not positive.")
       .def("wheel_speeds", vector_method(&DD::wheel_speeds, "velocity"), py::arg("velocity"),
@@ -172,12 +178,18 @@ void bind_models(py::module_& m) {
       "The angle [rad] wrapped into (-pi, pi].");
 
   m.def(
-      "tune_practical", [](const KinematicRobotd& robot) { return tune_practical(robot); },
+      "tune_practical",
+      [](const KinematicRobotd& robot) {
+        return naming_path({{py::cast(robot), "robot"}}, [&] { return tune_practical(robot); });
+      },
       py::arg("robot"),
       "PracticalKinematicParams for a robot's |v|, |omega| and control period (every rate k "
       "with k T <= 0.5). Raises InvalidParameter for a bad robot.");
   m.def(
-      "tune_practical", [](const DynamicRobotd& robot) { return tune_practical(robot); },
+      "tune_practical",
+      [](const DynamicRobotd& robot) {
+        return naming_path({{py::cast(robot), "robot"}}, [&] { return tune_practical(robot); });
+      },
       py::arg("robot"), "PracticalDynamicParams for a force-driven robot.");
   py::class_<ChannelFitd>(
       m, "ChannelFit",

@@ -10,7 +10,9 @@ void bind_parameters(py::module_& m) {
   static py::exception<InvalidParameter> invalid(m, "InvalidParameter", PyExc_ValueError);
   invalid.doc() =
       "A parameter out of its range (a ValueError). str(e) is the C++ message, e.field the "
-      "field, as 'Struct::field'.";
+      "field as C++ names it ('Struct::field'), e.path where it is in the arguments, in Python "
+      "('PracticalDynamicParams.kinematic.invariant.k1'; 'Struct.field' where the field was not "
+      "found in them).";
   // pybind11 takes a translator of exactly this by-value signature.
   // NOLINTNEXTLINE(performance-unnecessary-value-param)
   py::register_exception_translator([](std::exception_ptr p) {
@@ -19,6 +21,10 @@ void bind_parameters(py::module_& m) {
     } catch (const InvalidParameter& e) {
       py::object error = py::handle(invalid.ptr())(e.what());
       error.attr("field") = e.field();
+      const auto* at = dynamic_cast<const InvalidParameterAt*>(&e);
+      std::string path = at ? at->path() : e.field();
+      if (!at && path.find("::") != std::string::npos) path.replace(path.find("::"), 2, ".");
+      error.attr("path") = path;
       PyErr_SetObject(invalid.ptr(), error.ptr());
     }
   });

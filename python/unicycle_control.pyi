@@ -286,6 +286,7 @@ class GoalUpdate:
 
 class InvalidParameter(ValueError):
     field: str
+    path: str
 
 class KinematicController:
     input_size: ClassVar[int] = ...

@@ -152,3 +152,39 @@ def test_driving_first_is_the_default_and_its_fields_are_validated() -> None:
             uc.PracticalKinematicParams(invariant=uc.FlooredInvariantGains(**gains)).validate()
     with pytest.raises(TypeError, match="drive_first"):
         g.drive_first = "yes"  # type: ignore[assignment]
+
+
+def path_of(make: Callable[[], object]) -> tuple[str, str]:
+    with pytest.raises(uc.InvalidParameter) as info:
+        make()
+    return info.value.field, info.value.path
+
+
+def test_invalid_parameter_path_is_where_the_field_is_in_python() -> None:
+    p = uc.PracticalDynamicParams()
+    p.kinematic.invariant.k1 = -1.0
+    assert path_of(p.validate) == ("FlooredInvariantGains::k1",
+                                   "PracticalDynamicParams.kinematic.invariant.k1")
+    assert path_of(lambda: uc.PracticalDynamicController(p))[1] == "params.kinematic.invariant.k1"
+    assert path_of(lambda: uc.ControlLoop(p))[1] == "controller.kinematic.invariant.k1"
+    loop = uc.ControlLoopParams()
+    loop.tolerance.position = -1.0
+    assert path_of(lambda: uc.ControlLoop(uc.KinematicControllerParams(), loop)) == (
+        "GoalTolerance::position", "params.tolerance.position")
+    robot = uc.DynamicRobot()
+    robot.model.mass = -2.0
+    assert path_of(lambda: uc.tune_practical(robot))[1] == "robot.model.mass"
+    # refused by the tuner's range, not by validate(): still found by name
+    assert path_of(lambda: uc.tune_practical(uc.DynamicRobot(max_force=1e4)))[1] == "robot.max_force"
+    assert path_of(lambda: uc.DynamicModel(uc.DynamicModelParams(mass=-1.0)))[1] == "params.mass"
+
+
+def test_invalid_parameter_path_follows_the_nesting_and_falls_back_to_the_class() -> None:
+    gains = uc.PracticalKinematicParams()
+    gains.singularity.rate = -1.0  # EscapeGains
+    assert path_of(gains.validate)[1] == "PracticalKinematicParams.singularity.rate"
+    dynamic = uc.PracticalDynamicParams()
+    dynamic.kinematic.singularity.rate = -1.0
+    assert path_of(dynamic.validate)[1] == "PracticalDynamicParams.kinematic.singularity.rate"
+    # a struct on its own: its class and field
+    assert path_of(uc.KinematicInvariantGains(k1=-1.0).validate)[1] == "KinematicInvariantGains.k1"
