@@ -307,7 +307,9 @@ struct Tally {
   // start order (a stable sort of all runs would give the same three).
   std::vector<std::pair<long, Outcome>> worst;
 
-  void add(long start, const Outcome& r, double t_bound) {
+  // saturated_pct: 100 r.saturated, as the per-run CSV holds it (so --summarize sums the same
+  // doubles; 100 (x / 100) need not be x).
+  void add(long start, const Outcome& r, double t_bound, double run_saturated_pct) {
     bound.add(t_bound);
     command_ratio = std::max(command_ratio, r.command_ratio);
     reach.add(r.reached ? r.reach_time : std::numeric_limits<double>::infinity());
@@ -317,7 +319,7 @@ struct Tally {
     turn_rate = std::max(turn_rate, r.turn_rate);
     winding = std::max(winding, r.winding);
     wheel_slip = std::max(wheel_slip, r.wheel_slip);
-    saturated_pct += 100 * r.saturated;
+    saturated_pct += run_saturated_pct;
     reached += r.reached ? 1 : 0;
     held += r.held ? 1 : 0;
     const auto worse = [](const Outcome& x, const Outcome& y) {
@@ -350,7 +352,6 @@ void summarize_runs(const Options& o, std::vector<Tally>& tallies) {
     std::vector<std::string> f;
     std::stringstream fields(line);
     for (std::string cell; std::getline(fields, cell, ',');) f.push_back(cell);
-    if (!line.empty() && line.back() == ',') f.emplace_back();
     const std::size_t columns = o.plant ? 20 : 18;
     if (f.size() != columns) cli::fail("--summarize: a row of " + o.summarize + ": " + line);
     const long index = std::stol(f[0]);
@@ -374,11 +375,14 @@ void summarize_runs(const Options& o, std::vector<Tally>& tallies) {
     r.held = f[14] == "1";
     r.cause = f[15];
     r.command_ratio = std::strtod(f[17].c_str(), nullptr);
+    double saturated_pct = 0;
     if (o.plant) {
       r.wheel_slip = std::strtod(f[18].c_str(), nullptr);
-      r.saturated = std::strtod(f[19].c_str(), nullptr) / 100;
+      saturated_pct = std::strtod(f[19].c_str(), nullptr);
+      r.saturated = saturated_pct / 100;
     }
-    tallies[static_cast<std::size_t>(c)].add(s, r, std::strtod(f[16].c_str(), nullptr));
+    tallies[static_cast<std::size_t>(c)].add(s, r, std::strtod(f[16].c_str(), nullptr),
+                                             saturated_pct);
     ++expected;
   }
   if (expected != o.samples * nc) {
@@ -415,7 +419,8 @@ int compare(const Options& o) {
           const long s = start_of(i / nc), c = i % nc;
           const uc::Posed start = start_pose(o, s);
           const double t_bound = studies::time_bound(o.robot, start);
-          tallies[static_cast<std::size_t>(c)].add(s, r, t_bound);
+          const double saturated_pct = 100 * r.saturated;
+          tallies[static_cast<std::size_t>(c)].add(s, r, t_bound, saturated_pct);
           if (!csv) return;
           char row[512];
           std::snprintf(row, sizeof row,
@@ -427,7 +432,7 @@ int compare(const Options& o) {
                         r.cause.c_str(), t_bound, r.command_ratio);
           csv->stream() << row;
           if (o.plant) {
-            std::snprintf(row, sizeof row, ",%.17g,%.17g", r.wheel_slip, 100 * r.saturated);
+            std::snprintf(row, sizeof row, ",%.17g,%.17g", r.wheel_slip, saturated_pct);
             csv->stream() << row;
           }
           csv->stream() << '\n';

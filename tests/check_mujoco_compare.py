@@ -52,6 +52,15 @@ def main():
              "--summary", observed],
             check=True, stdout=subprocess.DEVNULL)
         with_observer = list(csv.DictReader(open(observed)))
+        # --summarize on the plant's per-run CSV (its extra columns too) gives the run's own
+        # summary, byte for byte (the saturation share summed as the CSV holds it).
+        again = os.path.join(tmp, "summarized.csv")
+        subprocess.run(
+            [args.compare, "--robot", "dynamic", "--plant", "mujoco", "--samples",
+             str(args.samples), "--seed", str(args.seed), "--starts", "disc", "--radius", "0,5",
+             "--controllers", "practical", "--summarize", runs, "--summary", again],
+            check=True, stdout=subprocess.DEVNULL)
+        summarized_equal = open(again, "rb").read() == open(summary, "rb").read()
     m = re.search(r"identified on \S+: m ([0-9.]+) kg", out)
     need(m is not None, "no identification line in the output")
     if m:
@@ -71,6 +80,7 @@ def main():
         need(float(r["held_pct"]) == 100.0, f"with --observer 1: held {r['held_pct']} %")
         need(float(r["max_command_ratio"]) <= 1.0 + 1e-9,
              f"with --observer 1: command {r['max_command_ratio']}")
+    need(summarized_equal, "--summarize of the plant's per-run CSV differs from its summary")
     for r in per_run:
         need("wheel_slip" in r and "saturated_pct" in r, "per-run plant columns missing")
         break

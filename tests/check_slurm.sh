@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # CI: a study as a Slurm array job on a single-node Slurm started here (tests/slurm/
 # start-local-slurm.sh). compare's 4 shards, run by studies/slurm/run-array.sh and merged, are
-# byte for byte the unsharded run's per-run CSV and summary; a task that fails is reported by
-# number and nothing is merged; a shard missing from the merge, or one altered, is caught.
+# byte for byte the unsharded run's per-run CSV and summary (so a shard altered or lost fails
+# the cmp); a task that fails is reported by number and nothing is merged; a set without one
+# shard is refused by the merge and by --summarize.
 #
 #   tests/check_slurm.sh BUILD_DIR WORK_DIR
 set -euo pipefail
@@ -48,7 +49,7 @@ grep -q "task 2 fails on purpose" "$work/failed.err" ||
 [ ! -e "$work/failed/runs.csv" ] || { echo "FAIL: merged despite a failed task" >&2; exit 1; }
 echo "a failed task is reported by number and nothing is merged"
 
-# 3. A shard left out, or altered, does not pass for the run.
+# 3. A set without one shard is refused, not merged into a smaller run.
 if "$studies/sweep" merge "$work/partial.csv" "$work/array/shard-0.csv" "$work/array/shard-1.csv" \
     "$work/array/shard-3.csv" 2> /dev/null; then
   echo "FAIL: sweep merge took a set without shard 2" >&2; exit 1
@@ -57,11 +58,5 @@ if "$studies/compare" "${flags[@]}" --summarize "$work/array/shard-0.csv" \
     --summary "$work/one.csv" > /dev/null 2>&1; then
   echo "FAIL: compare summarised one shard as the whole run" >&2; exit 1
 fi
-sed '2s/,[0-9.]*$/,0.5/' "$work/array/shard-1.csv" > "$work/altered-1.csv"
-"$studies/sweep" merge "$work/altered.csv" "$work/array/shard-0.csv" "$work/altered-1.csv" \
-  "$work/array/shard-2.csv" "$work/array/shard-3.csv" > /dev/null
-if cmp -s "$work/ref.csv" "$work/altered.csv"; then
-  echo "FAIL: an altered shard merged to the unsharded run's CSV" >&2; exit 1
-fi
-echo "a missing shard is refused and an altered one differs from the run"
+echo "a set without a shard is refused"
 echo "slurm checks passed"

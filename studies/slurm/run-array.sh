@@ -50,8 +50,8 @@ script="$out/array.sbatch"
   printf ' --shard "${SLURM_ARRAY_TASK_ID}/%d" %s %q/shard-"${SLURM_ARRAY_TASK_ID}".csv\n' \
     "$tasks" "$output_flag" "$out"
 } > "$script"
-# shellcheck disable=SC2086 # --sbatch is a list of options
 status=0
+# shellcheck disable=SC2086 # --sbatch is a list of options
 sbatch --wait --array="0-$((tasks - 1))" --output="$out/task-%a.log" --job-name=unicycle-study \
   $sbatch_args "$script" || status=$?
 
