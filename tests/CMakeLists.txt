@@ -141,6 +141,27 @@ target_link_libraries(unicycle_control_header_check PRIVATE
 add_test(NAME headers_compile_alone
   COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target unicycle_control_header_check)
 
+# ... and with exceptions and RTTI off, as firmware builds them (error.hpp: the handler path).
+add_library(unicycle_control_header_check_no_exceptions OBJECT ${header_sources})
+target_link_libraries(unicycle_control_header_check_no_exceptions PRIVATE
+  unicycle_control::unicycle_control unicycle_control_dev_options)
+target_compile_options(unicycle_control_header_check_no_exceptions PRIVATE
+  -fno-exceptions -fno-rtti)
+add_test(NAME headers_compile_no_exceptions
+  COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR}
+    --target unicycle_control_header_check_no_exceptions)
+
+# Refusals without exceptions reach the handler with what the exception carries; the tutorials
+# run the same built without exceptions (tests/no_exceptions/check.py).
+foreach(variant exceptions no_exceptions forced)
+  add_executable(unicycle_control_refusals_${variant} no_exceptions/refusals.cpp)
+  target_link_libraries(unicycle_control_refusals_${variant} PRIVATE
+    unicycle_control::unicycle_control unicycle_control_dev_options)
+endforeach()
+target_compile_options(unicycle_control_refusals_no_exceptions PRIVATE -fno-exceptions -fno-rtti)
+target_compile_definitions(unicycle_control_refusals_forced PRIVATE
+  UNICYCLE_CONTROL_NO_EXCEPTIONS=1)
+
 # Compile-time checks (tests/compile/check.py) with this build's compiler: the headers with
 # `-I include` alone; every header, class template and function template clean under a strict
 # consumer's warnings; distinct quantities that must not convert; every template's d/f aliases.
@@ -269,6 +290,39 @@ if(UNICYCLE_CONTROL_BUILD_EXAMPLES)
     set_tests_properties(tutorial_comparison_self_test PROPERTIES
       PASS_REGULAR_EXPRESSION "all tutorial comparison self-tests passed")
   endif()
+endif()
+
+if(Python3_FOUND)
+  set(no_exceptions_tutorials "")
+  if(UNICYCLE_CONTROL_BUILD_EXAMPLES)
+    foreach(tutorial IN LISTS UNICYCLE_CONTROL_TUTORIALS)
+      list(APPEND no_exceptions_tutorials $<TARGET_FILE:tutorial_${tutorial}>
+        $<TARGET_FILE:tutorial_${tutorial}_no_exceptions>)
+    endforeach()
+  endif()
+  add_test(NAME no_exceptions_handler_and_tutorials
+    COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/no_exceptions/check.py
+      $<TARGET_FILE:unicycle_control_refusals_exceptions>
+      $<TARGET_FILE:unicycle_control_refusals_no_exceptions>
+      $<TARGET_FILE:unicycle_control_refusals_forced> ${no_exceptions_tutorials})
+  set_tests_properties(no_exceptions_handler_and_tutorials PROPERTIES
+    PASS_REGULAR_EXPRESSION "7 refusals reach the handler as the exception")
+endif()
+
+# The Cortex-M4F firmware (examples/cortex_m4) in QEMU against the host's float runs, where
+# Debian's gcc-arm-none-eabi, libnewlib-arm-none-eabi and qemu-system-arm are installed (.ci/run
+# installs them and requires this test).
+find_program(UNICYCLE_CONTROL_ARM_GXX arm-none-eabi-g++)
+find_program(UNICYCLE_CONTROL_QEMU_ARM qemu-system-arm)
+if(UNICYCLE_CONTROL_BUILD_EXAMPLES AND Python3_FOUND AND UNICYCLE_CONTROL_ARM_GXX
+   AND UNICYCLE_CONTROL_QEMU_ARM)
+  add_test(NAME firmware_cortex_m4_qemu
+    COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_firmware.py
+      ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cortex-m4
+      $<TARGET_FILE:cortex_m4_host_runs_float> $<TARGET_FILE:cortex_m4_host_runs_double>)
+  set_tests_properties(firmware_cortex_m4_qemu PROPERTIES
+    PASS_REGULAR_EXPRESSION "the firmware's runs in QEMU match the host's float runs"
+    TIMEOUT 900)
 endif()
 
 # The differential-drive example parks at a goal given on the command line and rejects bad flags.

@@ -8,6 +8,7 @@
 #include <limits>
 #include <optional>
 #include <set>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -574,6 +575,41 @@ TEST_CASE("error messages print the value with the 17 digits that round-trip a d
       CHECK(std::strtod(expected, nullptr) == value);
     }
   }
+}
+
+TEST_CASE("refusal text formats values as an ostream of precision 17 and cuts at its capacity",
+          "[validation]") {
+  // Text replaced std::ostringstream (precision 17) so that firmware built without exceptions
+  // keeps no iostreams: the stream is the truth it must match.
+  const auto stream = [](const auto& value) {
+    std::ostringstream out;
+    out.precision(17);
+    out << value;
+    return out.str();
+  };
+  const double inf = std::numeric_limits<double>::infinity();
+  for (const double value : {0.0, -0.0, 1.0, -0.1, 1e-300, 4.9e-324, 123456.789, 1e17, inf, -inf,
+                             std::numeric_limits<double>::quiet_NaN()}) {
+    CHECK(std::string(detail::format_value(value).c_str()) == stream(value));
+    CHECK(std::string(detail::format_value(static_cast<float>(value)).c_str()) ==
+          stream(static_cast<float>(value)));
+  }
+  for (const long value : {0L, -1L, 65L, 9007199254740993L}) {
+    CHECK(std::string(detail::format_value(value).c_str()) == stream(value));
+  }
+  CHECK(std::string(detail::format_value(-7).c_str()) == "-7");
+  CHECK(std::string(detail::Text("a").append("b").value(2.5).append("c").c_str()) == "ab2.5c");
+
+  const std::string long_words(300, 'x');
+  detail::Text text("12");
+  text.append(long_words.c_str()).append("never");
+  const std::string cut = text.c_str();
+  CHECK(cut.size() == static_cast<std::size_t>(detail::Text::kCapacity - 1));
+  CHECK(cut == "12" + long_words.substr(0, detail::Text::kCapacity - 3));
+  detail::Text exact;
+  const std::string fits(detail::Text::kCapacity - 1, 'y');
+  exact.append(fits.c_str());
+  CHECK(std::string(exact.c_str()) == fits);
 }
 
 TEST_CASE("each params struct's own validate checks its nested fields", "[validation]") {

@@ -26,3 +26,11 @@ foreach(tutorial IN LISTS UNICYCLE_CONTROL_TUTORIALS)
   target_link_libraries(tutorial_${tutorial} PRIVATE
     unicycle_control::unicycle_control unicycle_control_dev_options)
 endforeach()
+
+# Each tutorial again with exceptions and RTTI off, as firmware builds it (tests/no_exceptions).
+foreach(tutorial IN LISTS UNICYCLE_CONTROL_TUTORIALS)
+  add_executable(tutorial_${tutorial}_no_exceptions ${tutorial}.cpp)
+  target_link_libraries(tutorial_${tutorial}_no_exceptions PRIVATE
+    unicycle_control::unicycle_control unicycle_control_dev_options)
+  target_compile_options(tutorial_${tutorial}_no_exceptions PRIVATE -fno-exceptions -fno-rtti)
+endforeach()

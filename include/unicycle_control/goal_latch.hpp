@@ -90,8 +90,8 @@ class GoalLatch {
   /// 1..kMaxSettleUpdates.
   static void validate_settle_updates(int n) {
     if (n < 1 || n > kMaxSettleUpdates) {
-      throw InvalidParameter("ControlLoopParams::settle_updates", detail::format_value(n),
-                             "must be in 1..64");
+      detail::reject("ControlLoopParams::settle_updates", detail::format_value(n).c_str(),
+                     "must be in 1..64");
     }
   }
 

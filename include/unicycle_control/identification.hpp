@@ -44,18 +44,20 @@ struct ExcitationRecord {
   void validate() const {
     const Eigen::Index n = time.size();
     if (n < 3) {
-      throw InvalidParameter("ExcitationRecord::time", "(" + std::to_string(n) + " samples)",
-                             "needs at least 3 samples");
+      detail::reject("ExcitationRecord::time",
+                     detail::Text("(").value(n).append(" samples)").c_str(),
+                     "needs at least 3 samples");
     }
     const auto check = [n](const char* field, const Vector& values) {
       if (values.size() != n) {
-        throw InvalidParameter(field, "(" + std::to_string(values.size()) + " samples)",
-                               "must have as many samples as time (" + std::to_string(n) + ")");
+        detail::reject(
+            field, detail::Text("(").value(values.size()).append(" samples)").c_str(),
+            detail::Text("must have as many samples as time (").value(n).append(")").c_str());
       }
       for (Eigen::Index k = 0; k < n; ++k) {
         if (!detail::is_finite(values[k])) {
-          throw InvalidParameter(field, detail::format_value(values[k]),
-                                 "must be finite (sample " + std::to_string(k) + ")");
+          detail::reject(field, detail::format_value(values[k]).c_str(),
+                         detail::Text("must be finite (sample ").value(k).append(")").c_str());
         }
       }
     };
@@ -66,10 +68,13 @@ struct ExcitationRecord {
     check("ExcitationRecord::turn_rate", turn_rate);
     for (Eigen::Index k = 1; k < n; ++k) {
       if (!(time[k] > time[k - 1])) {
-        throw InvalidParameter("ExcitationRecord::time", detail::format_value(time[k]),
-                               "must be > the sample before it, " +
-                                   detail::format_value(time[k - 1]) + " (sample " +
-                                   std::to_string(k) + ")");
+        detail::reject("ExcitationRecord::time", detail::format_value(time[k]).c_str(),
+                       detail::Text("must be > the sample before it, ")
+                           .value(time[k - 1])
+                           .append(" (sample ")
+                           .value(k)
+                           .append(")")
+                           .c_str());
       }
     }
   }
@@ -127,15 +132,17 @@ ChannelFit<Scalar> fit_channel(const typename ExcitationRecord<Scalar>::Vector& 
   const Eigen::Matrix<Scalar, Eigen::Dynamic, 3> scaled = regressors * scale.asDiagonal();
   const Eigen::ColPivHouseholderQR<Eigen::Matrix<Scalar, Eigen::Dynamic, 3>> qr(scaled);
   if (qr.rank() < 3) {
-    throw InvalidParameter(input_field, "(the record)",
-                           "does not excite the channel: the command and the speed it "
-                           "produces must vary independently");
+    detail::reject(input_field, "(the record)",
+                   "does not excite the channel: the command and the speed it "
+                   "produces must vary independently");
   }
   const Eigen::Matrix<Scalar, 3, 1> theta = scale.cwiseProduct(qr.solve(steps));
   if (!(theta[0] > Scalar(0))) {
-    throw InvalidParameter(input_field, "(the record)",
-                           "gives a non-positive inertia (1 / inertia = " + format_value(theta[0]) +
-                               "): the speed does not follow it");
+    detail::reject(input_field, "(the record)",
+                   detail::Text("gives a non-positive inertia (1 / inertia = ")
+                       .value(theta[0])
+                       .append("): the speed does not follow it")
+                       .c_str());
   }
   ChannelFit<Scalar> fit;
   fit.inertia = Scalar(1) / theta[0];

@@ -47,9 +47,9 @@ struct PracticalKinematicParams {
     detail::require_positive("PracticalKinematicParams::eta_bar", eta_bar);
     detail::require_non_negative("PracticalKinematicParams::eta_hysteresis", eta_hysteresis);
     if (!(singularity.eta_exit < eta_bar)) {
-      throw InvalidParameter(
-          "EscapeGains::eta_exit", detail::format_value(singularity.eta_exit),
-          "must be < PracticalKinematicParams::eta_bar = " + detail::format_value(eta_bar));
+      detail::reject(
+          "EscapeGains::eta_exit", detail::format_value(singularity.eta_exit).c_str(),
+          detail::Text("must be < PracticalKinematicParams::eta_bar = ").value(eta_bar).c_str());
     }
     detail::require_positive("PracticalKinematicParams::max_speed", max_speed);
     detail::require_positive("PracticalKinematicParams::max_turn_rate", max_turn_rate);
@@ -202,13 +202,13 @@ struct PracticalDynamicParams {
     detail::require_positive("PracticalDynamicParams::max_torque", max_torque);
     detail::require_positive("PracticalDynamicParams::braking_fraction", braking_fraction);
     if (!(braking_fraction <= Scalar(1))) {
-      throw InvalidParameter("PracticalDynamicParams::braking_fraction",
-                             detail::format_value(braking_fraction), "must be <= 1");
+      detail::reject("PracticalDynamicParams::braking_fraction",
+                     detail::format_value(braking_fraction).c_str(), "must be <= 1");
     }
     detail::require_positive("PracticalDynamicParams::outward_fraction", outward_fraction);
     if (!(outward_fraction <= Scalar(1))) {
-      throw InvalidParameter("PracticalDynamicParams::outward_fraction",
-                             detail::format_value(outward_fraction), "must be <= 1");
+      detail::reject("PracticalDynamicParams::outward_fraction",
+                     detail::format_value(outward_fraction).c_str(), "must be <= 1");
     }
     detail::require_non_negative("PracticalDynamicParams::disturbance_bandwidth",
                                  disturbance_bandwidth);

@@ -179,15 +179,19 @@ PracticalDynamicParams<Scalar> tune_practical(const DynamicRobot<Scalar>& robot)
   detail::require_tunable_noise("DynamicRobot::position_noise", robot.position_noise);
   const auto lo = Scalar(TunerRange::kMinAcceleration), hi = Scalar(TunerRange::kMaxAcceleration);
   if (!(robot.max_force >= lo * robot.model.mass && robot.max_force <= hi * robot.model.mass)) {
-    throw InvalidParameter("DynamicRobot::max_force", detail::format_value(robot.max_force),
-                           "gives F/m outside the tuner's range 0.2..10 m/s^2 (m = " +
-                               detail::format_value(robot.model.mass) + ")");
+    detail::reject("DynamicRobot::max_force", detail::format_value(robot.max_force).c_str(),
+                   detail::Text("gives F/m outside the tuner's range 0.2..10 m/s^2 (m = ")
+                       .value(robot.model.mass)
+                       .append(")")
+                       .c_str());
   }
   if (!(robot.max_torque >= lo * robot.model.inertia &&
         robot.max_torque <= hi * robot.model.inertia)) {
-    throw InvalidParameter("DynamicRobot::max_torque", detail::format_value(robot.max_torque),
-                           "gives N/I outside the tuner's range 0.2..10 rad/s^2 (I = " +
-                               detail::format_value(robot.model.inertia) + ")");
+    detail::reject("DynamicRobot::max_torque", detail::format_value(robot.max_torque).c_str(),
+                   detail::Text("gives N/I outside the tuner's range 0.2..10 rad/s^2 (I = ")
+                       .value(robot.model.inertia)
+                       .append(")")
+                       .c_str());
   }
   PracticalDynamicParams<Scalar> p;  // β: the default
   // The reference's gains for the speeds the robot reaches at its accelerations in a

@@ -37,9 +37,9 @@ struct SampledSimulationOptions {
     detail::require_positive("SampledSimulationOptions::physics_dt", physics_dt);
     detail::require_positive("SampledSimulationOptions::duration", duration);
     if (physics_dt > control_period) {
-      throw InvalidParameter(
-          "SampledSimulationOptions::physics_dt", detail::format_value(physics_dt),
-          "must not exceed control_period = " + detail::format_value(control_period));
+      detail::reject(
+          "SampledSimulationOptions::physics_dt", detail::format_value(physics_dt).c_str(),
+          detail::Text("must not exceed control_period = ").value(control_period).c_str());
     }
   }
 };

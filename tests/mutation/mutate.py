@@ -158,8 +158,10 @@ def discover_units(build):
     by_object = {}
     for c in commands:
         src = os.path.realpath(c["file"])
+        # Not units: the consumer builds, and the no-exceptions refusal driver, which takes a
+        # case on its command line and is judged by tests/no_exceptions/check.py.
         if not (src.startswith(tests_dir + os.sep) or src.startswith(generated_dir + os.sep)) or \
-                "/tests/consumer/" in src:
+                "/tests/consumer/" in src or "/tests/no_exceptions/" in src:
             continue
         args = c.get("arguments") or shlex.split(c["command"])
         obj = args[args.index("-o") + 1]

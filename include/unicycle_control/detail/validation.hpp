@@ -3,27 +3,71 @@
 #pragma once
 
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 #include <string>
+#include <type_traits>
 
 #include "unicycle_control/detail/numeric.hpp"
 #include "unicycle_control/error.hpp"
 
 namespace unicycle_control::detail {
 
+/// @brief A refusal's text, built without the heap: built without exceptions, the refusal path
+/// stays in firmware. Text past kCapacity - 1 characters is cut.
+class Text {
+ public:
+  static constexpr int kCapacity = 256;  ///< bytes, the terminating NUL included
+
+  Text() noexcept { data_[0] = '\0'; }
+  /// @param words The text's start.
+  explicit Text(const char* words) noexcept : Text() { append(words); }
+
+  /// @brief Appends @p words.
+  Text& append(const char* words) noexcept {
+    while (*words != '\0' && size_ < kCapacity - 1) {
+      data_[size_++] = *words++;
+    }
+    data_[size_] = '\0';
+    return *this;
+  }
+
+  /// @brief Appends @p number as `std::ostream` with precision 17 writes it (`%.17g`, `%lld`).
+  template <typename Number>
+  Text& value(const Number& number) {
+    char digits[40];
+    if constexpr (std::is_integral_v<Number>) {
+      std::snprintf(digits, sizeof digits, "%lld", static_cast<long long>(number));
+    } else if constexpr (std::is_floating_point_v<Number>) {
+      std::snprintf(digits, sizeof digits, "%.17g", static_cast<double>(number));
+    } else {  // a custom scalar (an autodiff type): its own operator<<
+      std::ostringstream out;
+      out.precision(17);
+      out << number;
+      return append(out.str().c_str());
+    }
+    return append(digits);
+  }
+
+  /// @brief The text, NUL-terminated.
+  const char* c_str() const noexcept { return data_; }
+
+ private:
+  char data_[kCapacity];
+  int size_ = 0;
+};
+
+/// @brief @p value formatted for a refusal's message.
 template <typename Scalar>
-std::string format_value(const Scalar& value) {
-  std::ostringstream out;
-  out.precision(17);
-  out << value;
-  return out.str();
+Text format_value(const Scalar& value) {
+  return Text().value(value);
 }
 
 /// @throws InvalidParameter unless @p value is finite and strictly positive.
 template <typename Scalar>
 void require_positive(const char* field, const Scalar& value) {
   if (!is_finite(value) || !(value > Scalar(0))) {
-    throw InvalidParameter(field, format_value(value), "must be finite and > 0");
+    reject(field, format_value(value).c_str(), "must be finite and > 0");
   }
 }
 
@@ -31,7 +75,7 @@ void require_positive(const char* field, const Scalar& value) {
 template <typename Scalar>
 void require_positive_bound(const char* field, const Scalar& value) {
   if (!(value > Scalar(0))) {
-    throw InvalidParameter(field, format_value(value), "must be > 0 (+inf: no bound)");
+    reject(field, format_value(value).c_str(), "must be > 0 (+inf: no bound)");
   }
 }
 
@@ -39,7 +83,7 @@ void require_positive_bound(const char* field, const Scalar& value) {
 template <typename Scalar>
 void require_non_negative(const char* field, const Scalar& value) {
   if (!is_finite(value) || value < Scalar(0)) {
-    throw InvalidParameter(field, format_value(value), "must be finite and >= 0");
+    reject(field, format_value(value).c_str(), "must be finite and >= 0");
   }
 }
 
@@ -48,7 +92,7 @@ template <typename Scalar>
 void require_within(const char* field, const Scalar& value, const Scalar& lo, const Scalar& hi,
                     const char* what) {
   if (!(value >= lo && value <= hi)) {
-    throw InvalidParameter(field, format_value(value), what);
+    reject(field, format_value(value).c_str(), what);
   }
 }
 
@@ -61,10 +105,15 @@ long checked_step_count(const char* step_field, const Scalar& step, const Scalar
   using std::round;
   const Scalar count = round(duration / step);
   if (!(static_cast<double>(count) <= max_count)) {
-    throw InvalidParameter(step_field, format_value(step),
-                           "with duration = " + format_value(duration) + " gives " +
-                               format_value(count) + " steps, more than the " +
-                               format_value(max_count) + " allowed");
+    reject(step_field, format_value(step).c_str(),
+           Text("with duration = ")
+               .value(duration)
+               .append(" gives ")
+               .value(count)
+               .append(" steps, more than the ")
+               .value(max_count)
+               .append(" allowed")
+               .c_str());
   }
   return static_cast<long>(count);
 }
