@@ -75,6 +75,7 @@ struct Options {
   double opennav_threshold = 0.05;  // docking_threshold
   double approach_distance = uc::DockingParamsd{}.approach_distance;
   double freeze_distance = uc::DockingParamsd{}.freeze_distance;
+  double freeze_sigma_ratio = uc::DockingParamsd{}.freeze_sigma_ratio;
   std::string summary, csv, paths;
   long path_runs = 0;
   double observer = 0;  // --observer: the force-driven practical mode's b_d / min(b_v, b_w)
@@ -160,6 +161,7 @@ uc::DockingParamsd docking_params(const Options& o, bool backward) {
   uc::DockingParamsd d;
   d.approach_distance = o.approach_distance;
   d.freeze_distance = o.freeze_distance;
+  d.freeze_sigma_ratio = o.freeze_sigma_ratio;
   d.direction = backward ? uc::DockDirection::kBackward : uc::DockDirection::kForward;
   return d;
 }
@@ -517,6 +519,10 @@ Options parse(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--freeze-distance", o.freeze_distance, "DockingParams::freeze_distance [m]")
       ->check(cli::non_negative())
+      ->capture_default_str();
+  app.add_option("--freeze-sigma-ratio", o.freeze_sigma_ratio,
+                 "DockingParams::freeze_sigma_ratio (large: no wait)")
+      ->check(cli::positive())
       ->capture_default_str();
   app.add_option("--rate", o.rate, "control rate [Hz]")
       ->check(cli::number([](double v) { return v >= 1 && v <= 1000; }, "must be 1..1000 Hz"))

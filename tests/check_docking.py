@@ -8,7 +8,9 @@ dock seen exactly and at 10 Hz, 100 ms late, with distance-growing noise.
 In every cell: every run docked within the dock's tolerance (5 mm sideways, 1 cm along, 1 degree,
 at rest, never more than 1 cm past the dock); straight in: p99 of the lateral error 0.2 m before
 the dock at most 1 cm; the contact speed at most 0.05 m/s; with exact perception the lateral error
-at rest p99 at most 3 mm. opennav_docking runs on the same starts; its rows must be there.
+at rest p99 at most 3 mm, and at 10 Hz / 100 ms at most the noise's sigma at the dock (the study's
+2 mm + 1 % of the distance, at 0 m: 2 mm). opennav_docking runs on the same starts; its rows must
+be there.
 """
 import argparse
 import csv
@@ -17,12 +19,14 @@ import subprocess
 import sys
 import tempfile
 
+NOISE_SIGMA_AT_DOCK_MM = 2.0  # studies/dock.cpp: Perception::position_sigma(0)
+
 
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("dock")
     ap.add_argument("--seed", type=int, default=2027)
-    ap.add_argument("--samples", type=int, default=60)
+    ap.add_argument("--samples", type=int, default=200)
     args = ap.parse_args()
     with tempfile.TemporaryDirectory() as tmp:
         summary = os.path.join(tmp, "summary.csv")
@@ -49,6 +53,10 @@ def main():
         if r["perception"] == "perfect":
             need(float(r["lateral_docked_p99_mm"]) <= 3.0,
                  f"lateral docked p99 {r['lateral_docked_p99_mm']} mm > 3")
+        else:
+            need(float(r["lateral_docked_p99_mm"]) <= NOISE_SIGMA_AT_DOCK_MM,
+                 f"lateral docked p99 {r['lateral_docked_p99_mm']} mm > the noise's sigma at "
+                 f"the dock, {NOISE_SIGMA_AT_DOCK_MM} mm")
     need_cells = 2 * 2 * 2
     if cells != need_cells:
         failures.append(f"{cells} practical cells, expected {need_cells}")

@@ -138,6 +138,83 @@ TEST_CASE("the second leg's lead point comes in at the insertion rate then the c
   CHECK(direct.loop().goal() == Posed(0, 0, 0));
 }
 
+TEST_CASE("the lead point waits at the freeze distance until the estimate is good enough",
+          "[docking]") {
+  // Powers of two throughout, so that the boundaries are exact: measurements of σ = 2^-8 m,
+  // n of them give σ / √n, and ratio 1/4 is met at n = 16 exactly; updates every 2^-6 s, and a
+  // wait of 1 s is 64 of them.
+  const double sigma = std::ldexp(1.0, -8), dt = std::ldexp(1.0, -6);
+  DockingParamsd d;
+  d.freeze_distance = 0.125;
+  d.contact_speed = 0.05;
+  d.insertion_rate = 2;
+  d.freeze_sigma_ratio = 0.25;
+  d.max_freeze_wait = 1.0;
+  const auto at_freeze_point = [&](KinematicDocking& loop, double& t) {
+    loop.perceive(Posed(0, 0, 0), sigma, 0.01, 0);
+    loop.update(0, Posed(-0.5, 0, 0));
+    REQUIRE(loop.lead() == 0.5);
+    while (loop.lead() > d.freeze_distance) {
+      t += dt;
+      loop.update(t, Posed(-0.5, 0, 0));
+    }
+    REQUIRE(loop.lead() == d.freeze_distance);  // stopped exactly there, not passed
+  };
+  SECTION("it goes on once the estimate's sigma is at most the ratio of a measurement's") {
+    KinematicDocking loop(kinematic_params(), docking_loop_params(), d);
+    double t = 0;
+    at_freeze_point(loop, t);
+    for (int n = 2; n <= 16; ++n) {
+      for (int k = 0; k < 3; ++k) {
+        t += dt;
+        loop.update(t, Posed(-0.5, 0, 0));
+        CHECK(loop.lead() == d.freeze_distance);  // waiting: n - 1 measurements so far
+      }
+      loop.perceive(Posed(0, 0, 0), sigma, 0.01, t);
+    }
+    REQUIRE(loop.filter().position_sigma() == sigma / 4);
+    t += dt;
+    loop.update(t, Posed(-0.5, 0, 0));
+    CHECK(loop.lead() < d.freeze_distance);
+    CHECK(loop.lead() == Approx(d.freeze_distance * (1 - 2 * dt)).margin(1e-15));
+  }
+  SECTION("it goes on with the estimate it has after the longest wait") {
+    KinematicDocking loop(kinematic_params(), docking_loop_params(), d);
+    double t = 0;
+    at_freeze_point(loop, t);
+    for (int k = 1; k < 64; ++k) {
+      t += dt;
+      loop.update(t, Posed(-0.5, 0, 0));
+      CHECK(loop.lead() == d.freeze_distance);
+    }
+    t += dt;  // 64 updates at the freeze distance: 1 s
+    loop.update(t, Posed(-0.5, 0, 0));
+    CHECK(loop.lead() < d.freeze_distance);
+  }
+  SECTION("a robot in the last stretch holds the goal only once the estimate is good enough") {
+    KinematicDocking loop(kinematic_params(), docking_loop_params(), d);
+    double t = 0;
+    at_freeze_point(loop, t);
+    t += dt;
+    loop.update(t, Posed(-0.1, 0, 0));  // within the freeze distance, the estimate not yet good
+    REQUIRE(loop.perceive(Posed(0.002, 0, 0), sigma, 0.01, t) == GoalUpdate::kUpdated);
+    CHECK(loop.loop().goal()[0] > -d.freeze_distance);  // the goal still follows the estimate
+  }
+  SECTION("with no ratio it does not wait") {
+    d.freeze_sigma_ratio = std::numeric_limits<double>::infinity();
+    KinematicDocking loop(kinematic_params(), docking_loop_params(), d);
+    loop.perceive(Posed(0, 0, 0), sigma, 0.01, 0);
+    loop.update(0, Posed(-0.5, 0, 0));
+    double t = 0, previous = loop.lead();
+    while (loop.lead() > 0.05) {
+      t += dt;
+      loop.update(t, Posed(-0.5, 0, 0));
+      CHECK(loop.lead() < previous);  // never held
+      previous = loop.lead();
+    }
+  }
+}
+
 TEST_CASE("docking stays on the first leg off the axis or past the dock", "[docking]") {
   KinematicDocking loop(kinematic_params(), docking_loop_params());
   loop.perceive(Posed(0, 0, 0), 0.01, 0.01, 0);

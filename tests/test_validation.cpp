@@ -676,6 +676,12 @@ TEMPLATE_TEST_CASE("bounds that may be infinite reject nan zero and negative val
          d.contact_speed = v;
          DockingLoop<KinematicController<S>> l({}, {}, d);
        }},
+      {"DockingParams::freeze_sigma_ratio",
+       [](S v) {
+         DockingParams<S> d;
+         d.freeze_sigma_ratio = v;
+         DockingLoop<KinematicController<S>> l({}, {}, d);
+       }},
       {"StaticPoseFilterParams::restart_sigmas", [](S v) {
          StaticPoseFilterParams<S> p;
          p.restart_sigmas = v;
@@ -708,10 +714,12 @@ TEMPLATE_TEST_CASE("docking parameters reject bad values by name", "[validation]
       {"DockingParams::axis_lateral", [](DockingParams<S>& d, S v) { d.axis_lateral = v; }},
       {"DockingParams::axis_heading", [](DockingParams<S>& d, S v) { d.axis_heading = v; }},
       {"DockingParams::freeze_distance", [](DockingParams<S>& d, S v) { d.freeze_distance = v; }},
-      {"DockingParams::insertion_rate", [](DockingParams<S>& d, S v) { d.insertion_rate = v; }}};
+      {"DockingParams::insertion_rate", [](DockingParams<S>& d, S v) { d.insertion_rate = v; }},
+      {"DockingParams::max_freeze_wait", [](DockingParams<S>& d, S v) { d.max_freeze_wait = v; }}};
   const S inf = std::numeric_limits<S>::infinity();
   for (const auto& [name, set] : fields) {
-    const bool zero_ok = name == "DockingParams::freeze_distance";
+    const bool zero_ok =
+        name == "DockingParams::freeze_distance" || name == "DockingParams::max_freeze_wait";
     for (const S bad : {std::numeric_limits<S>::quiet_NaN(), inf, -inf, S(-2.5)}) {
       DockingParams<S> d;
       set(d, bad);

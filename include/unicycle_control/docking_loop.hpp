@@ -65,6 +65,13 @@ struct DockingParams {
   Scalar contact_speed = Scalar(0.05);
   /// The lead point's rate of approach, its speed over its distance from the dock [1/s], > 0.
   Scalar insertion_rate = Scalar(2);
+  /// The lead point waits at freeze_distance until the dock estimate's position σ is at most
+  /// this fraction of the latest measurement's σ there [1], > 0 (+∞: no wait). The goal is held
+  /// from there, so the robot rests off the dock's axis by about the estimate's error then.
+  Scalar freeze_sigma_ratio = Scalar(0.15);
+  /// The longest that wait [s], >= 0: after it the robot goes in with the estimate it has
+  /// (perception that stopped, or too noisy to average down in time).
+  Scalar max_freeze_wait = Scalar(5);
 
   /// @throws InvalidParameter naming the first invalid field.
   void validate() const {
@@ -73,6 +80,8 @@ struct DockingParams {
     detail::require_non_negative("DockingParams::freeze_distance", freeze_distance);
     detail::require_positive_bound("DockingParams::contact_speed", contact_speed);
     detail::require_positive("DockingParams::insertion_rate", insertion_rate);
+    detail::require_positive_bound("DockingParams::freeze_sigma_ratio", freeze_sigma_ratio);
+    detail::require_non_negative("DockingParams::max_freeze_wait", max_freeze_wait);
     detail::require_positive("DockingParams::axis_lateral", axis_lateral);
     detail::require_positive("DockingParams::axis_heading", axis_heading);
   }
@@ -131,6 +140,7 @@ class DockingLoop {
     const auto result = filter_.update(dock, position_sigma, heading_sigma);
     if (result == StaticPoseFilter<Scalar>::Result::kRejected) return GoalUpdate::kRejected;
     stamp_ = stamp;
+    last_sigma_ = position_sigma;
     if (result == StaticPoseFilter<Scalar>::Result::kStarted) {
       restart();
       return GoalUpdate::kRestarted;
@@ -165,25 +175,37 @@ class DockingLoop {
     if (phase_ == DockingPhase::kApproach && (on_axis(measured) || loop_.goal_reached())) {
       phase_ = DockingPhase::kInsertion;
       // the lead point starts at the robot (at the dock with no contact speed of its own)
-      lead_ = docking_.contact_speed < std::numeric_limits<Scalar>::infinity()
-                  ? max(Scalar(0), along_distance(measured))
-                  : Scalar(0);
+      const bool has_lead = docking_.contact_speed < std::numeric_limits<Scalar>::infinity();
+      lead_ = has_lead ? max(Scalar(0), along_distance(measured)) : Scalar(0);
+      confident_ = !has_lead;  // no lead point to wait with
       last_t_ = t;
       loop_.set_goal(leg_goal());
     }
     if (phase_ == DockingPhase::kInsertion) {
-      if (!frozen_ && along_distance(measured) <= docking_.freeze_distance) {
+      using std::min;
+      const Scalar dt = max(Scalar(0), Scalar(t - last_t_));
+      if (!confident_ && !(lead_ > docking_.freeze_distance)) {
+        // judged at the freeze distance, against a measurement's σ there (larger further out);
+        // the wait counted from when the lead point first stands there
+        waited_ += dt;
+        confident_ = !(filter_.position_sigma() > docking_.freeze_sigma_ratio * last_sigma_) ||
+                     waited_ >= docking_.max_freeze_wait;
+      }
+      if (!frozen_ && confident_ && along_distance(measured) <= docking_.freeze_distance) {
         frozen_ = true;
         held_ = filter_.estimate();
       }
       if (lead_ > Scalar(0)) {
-        const Scalar dt = max(Scalar(0), Scalar(t - last_t_));
         const Scalar speed = max(docking_.contact_speed, Scalar(docking_.insertion_rate * lead_));
-        lead_ = max(Scalar(0), Scalar(lead_ - speed * dt));
-        // A loop that reached the lead point before it is in would stop short: start it again.
-        if (loop_.goal_reached()) {
+        Scalar next = max(Scalar(0), Scalar(lead_ - speed * dt));
+        if (!confident_) next = max(next, min(lead_, docking_.freeze_distance));
+        const bool moved = next != lead_;
+        lead_ = next;
+        // A loop that reached the lead point before it is in would stop short: start it again
+        // once the lead point moves on (not while it waits: the robot waits with it).
+        if (moved && loop_.goal_reached()) {
           loop_.set_goal(leg_goal());
-        } else {
+        } else if (moved) {
           loop_.update_goal(leg_goal());
         }
       }
@@ -199,6 +221,8 @@ class DockingLoop {
     phase_ = DockingPhase::kWaiting;
     frozen_ = false;
     lead_ = Scalar(0);
+    confident_ = false;
+    waited_ = Scalar(0);
   }
 
   /// @brief The leg the loop is on.
@@ -229,6 +253,8 @@ class DockingLoop {
     approach_ = docking_.approach_distance;
     frozen_ = false;
     lead_ = Scalar(0);
+    confident_ = false;
+    waited_ = Scalar(0);
     loop_.set_goal(leg_goal());
   }
   // The approach pose approach_distance in front of the docked pose of the estimate, or the
@@ -273,6 +299,9 @@ class DockingLoop {
   Scalar lead_ = Scalar(0);    // the lead point's distance in front of the docked pose [m]
   Scalar last_t_ = Scalar(0);  // the last update's time [s]
   Scalar stamp_ = Scalar(0);
+  Scalar last_sigma_ = Scalar(0);  // the latest measurement's position σ [m]
+  bool confident_ = false;         // the estimate good enough to hold (freeze_sigma_ratio)
+  Scalar waited_ = Scalar(0);      // how long the lead point has waited for that [s]
 };
 
 UNICYCLE_CONTROL_SCALAR_ALIASES(DockingParams);
