@@ -427,4 +427,16 @@ TEST_CASE("docking places the approach pose behind a robot that starts in front 
     loop.update(0.02, at(0.3, 0.0));  // placed once: a later pose does not move it
     CHECK(-to_goal_frame(loop.loop().goal(), dock)[0] == Approx(expected).margin(1e-12));
   }
+  // A dock seen beyond the loop's jump bound restarts the manoeuvre: the pose is placed again,
+  // for where the robot is relative to the new estimate.
+  const Posed first(dock[0] + c, dock[1] + s, dock[2]);  // 1 m further along the same axis
+  ControlLoopParamsd jumpy = docking_loop_params();
+  jumpy.goal_jump_distance = 0.2;  // what makes the loop restart on a moved dock
+  KinematicDocking loop(kinematic_params(), jumpy, {});
+  loop.perceive(first, 0.002, 0.01, 0);
+  loop.update(0, at(0.5, -0.28));  // 1.5 m in front of that one: approach_distance
+  REQUIRE(-to_goal_frame(loop.loop().goal(), first)[0] == Approx(0.6).margin(1e-12));
+  REQUIRE(loop.perceive(dock, 0.002, 0.01, 0.02) == GoalUpdate::kRestarted);
+  loop.update(0.04, at(0.5, -0.28));  // 0.5 m in front of the new one: along + |y|
+  CHECK(-to_goal_frame(loop.loop().goal(), dock)[0] == Approx(0.78).margin(1e-12));
 }

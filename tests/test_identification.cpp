@@ -249,3 +249,20 @@ TEST_CASE("identify dynamics says a channel that never moves is not excited") {
     CHECK_THAT(e.what(), Catch::Contains("does not excite the channel"));
   }
 }
+
+TEST_CASE("a fit not yet made reads zero in every field", "[identification]") {
+  // ChannelFit and DynamicsFit are plain results: default-constructed, as a caller declares
+  // one before assigning identify_dynamics() to it, every number is zero (not a stale value).
+  const ChannelFitd channel;
+  CHECK(channel.inertia == 0);
+  CHECK(channel.drag == 0);
+  CHECK(channel.coulomb == 0);
+  CHECK(channel.residual == 0);
+  const DynamicsFitf fit;
+  for (const ChannelFitf& c : {fit.linear, fit.angular}) {
+    CHECK(c.inertia == 0);
+    CHECK(c.drag == 0);
+    CHECK(c.coulomb == 0);
+    CHECK(c.residual == 0);
+  }
+}
