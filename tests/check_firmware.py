@@ -81,7 +81,8 @@ def compare(label, target, host_float, host_double):
 
 
 def main():
-    source, work, host_float_exe, host_double_exe = (pathlib.Path(a) for a in sys.argv[1:5])
+    source, work, host_float_exe, host_double_exe = (
+        pathlib.Path(a).resolve() for a in sys.argv[1:5])
     host_float = parse_runs(subprocess.run([str(host_float_exe)], capture_output=True, text=True,
                                            check=True).stdout)
     host_double = parse_runs(subprocess.run([str(host_double_exe)], capture_output=True,
