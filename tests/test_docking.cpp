@@ -198,7 +198,10 @@ TEST_CASE("the lead point waits at the freeze distance until the estimate is goo
     t += dt;
     loop.update(t, Posed(-0.1, 0, 0));  // within the freeze distance, the estimate not yet good
     REQUIRE(loop.perceive(Posed(0.002, 0, 0), sigma, 0.01, t) == GoalUpdate::kUpdated);
-    CHECK(loop.loop().goal()[0] > -d.freeze_distance);  // the goal still follows the estimate
+    // the goal still follows the estimate (the lead point's distance in front of it), where a
+    // held goal would have stayed at the first estimate's -0.125
+    REQUIRE(loop.dock()[0] > 0);
+    CHECK(loop.loop().goal()[0] == Approx(loop.dock()[0] - d.freeze_distance).margin(1e-15));
   }
   SECTION("with no ratio it does not wait") {
     d.freeze_sigma_ratio = std::numeric_limits<double>::infinity();
