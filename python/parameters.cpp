@@ -248,11 +248,13 @@ void bind_parameters(py::module_& m) {
 
   using KR = KinematicRobotd;
   py::class_<KR> kr(m, "KinematicRobot", "What tune_practical() needs of a velocity-driven robot.");
-  def_fields(kr, field<KR>("max_speed", &KR::max_speed, "|v| bound [m/s], > 0"),
-             field<KR>("max_turn_rate", &KR::max_turn_rate, "|omega| bound [rad/s], > 0"),
-             field<KR>("control_period", &KR::control_period, "T [s], > 0"),
-             field<KR>("position_noise", &KR::position_noise,
-                       "sigma of the measured x and y [m], >= 0: raises the noise floor"));
+  def_fields(
+      kr, field<KR>("max_speed", &KR::max_speed, "|v| bound [m/s], > 0"),
+      field<KR>("max_turn_rate", &KR::max_turn_rate, "|omega| bound [rad/s], > 0"),
+      field<KR>("control_period", &KR::control_period, "T [s], > 0"),
+      field<KR>("position_noise", &KR::position_noise,
+                "sigma of the measured x and y [m], >= 0: raises the noise floor"),
+      field<KR>("min_rate", &KR::min_rate, "the slowest rate k1 at least [1/s], > 0 (docking: 2)"));
   using DR = DynamicRobotd;
   py::class_<DR> dr(m, "DynamicRobot", "What tune_practical() needs of a force-driven robot.");
   def_fields(dr, field<DR>("model", &DR::model, "m [kg], I [kg m^2]"),
@@ -262,7 +264,9 @@ void bind_parameters(py::module_& m) {
              field<DR>("max_turn_rate", &DR::max_turn_rate, "|omega| to keep to [rad/s], > 0"),
              field<DR>("control_period", &DR::control_period, "T [s], > 0"),
              field<DR>("position_noise", &DR::position_noise,
-                       "sigma of the measured x and y [m], >= 0: raises the noise floor"));
+                       "sigma of the measured x and y [m], >= 0: raises the noise floor"),
+             field<DR>("min_rate", &DR::min_rate,
+                       "the reference's slowest rate k1 at least [1/s], > 0 (docking: 2)"));
 }
 
 }  // namespace unicycle_control::python

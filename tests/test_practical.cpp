@@ -522,6 +522,47 @@ TEST_CASE("practical tuner output meets the sufficient conditions and the limits
                     Catch::Contains("PracticalDynamicParams::braking_fraction = 1.5"));
 }
 
+TEST_CASE("practical tuner raises k1 to the robot min rate within the sampling bound",
+          "[practical]") {
+  // The docking robot: |v| 0.25 m/s, |w| 0.75 rad/s, 50 Hz; by default k1 = kMinRate = 1 /s.
+  KinematicRobotd robot;
+  robot.max_speed = 0.25;
+  robot.max_turn_rate = 0.75;
+  robot.control_period = 0.02;
+  CHECK(robot.min_rate == kMinRate);
+  CHECK(tune_practical(robot).invariant.k1 == 1.0);
+  robot.min_rate = 3;
+  const PracticalKinematicParamsd p = tune_practical(robot);
+  CHECK(p.invariant.k1 == 3.0);
+  CHECK(p.invariant.k2 == 9.0);
+  CHECK(p.singularity.rate == 9.0);
+  // Below the robot's own rates the larger of those binds: ω_max = 0.75 > v_max / 1 m = 0.25.
+  robot.min_rate = 0.5;
+  CHECK(tune_practical(robot).invariant.k1 == 0.75);
+  // Capped by the sampling: k2 T = 3 k1 T <= 0.5, k1 <= 0.5 / 0.06 at 50 Hz.
+  robot.min_rate = std::numeric_limits<double>::infinity();
+  CHECK(tune_practical(robot).invariant.k1 == Approx(0.5 / 0.06).epsilon(1e-12));
+  robot.min_rate = 0;
+  CHECK_THROWS_WITH(tune_practical(robot), Catch::Contains("KinematicRobot::min_rate"));
+  // A dynamic robot's reference takes it (bandwidth 5 k1 = 15 /s, under 0.5 / T = 25 /s).
+  DynamicRobotd heavy;
+  heavy.model.mass = 20;
+  heavy.model.inertia = 0.8;
+  heavy.max_force = 20;
+  heavy.max_torque = 4;
+  heavy.max_speed = 0.25;
+  heavy.max_turn_rate = 0.75;
+  heavy.control_period = 0.02;
+  CHECK(tune_practical(heavy).kinematic.invariant.k1 == 1.0);
+  heavy.min_rate = 3;
+  const PracticalDynamicParamsd d = tune_practical(heavy);
+  CHECK(d.kinematic.invariant.k1 == 3.0);
+  CHECK(d.speed_bandwidth == 15.0);
+  CHECK(d.turn_bandwidth == 15.0);
+  heavy.min_rate = -1;
+  CHECK_THROWS_WITH(tune_practical(heavy), Catch::Contains("DynamicRobot::min_rate"));
+}
+
 TEST_CASE("practical controllers give finite commands on the singular set and at the origin",
           "[practical]") {
   const PracticalKinematicControllerd k;

@@ -14,6 +14,10 @@
 
 namespace unicycle_control {
 
+/// @brief The practical mode's slowest rate k1 [1/s] is at least this by default (section 10,
+/// "Tuning"; KinematicRobot::min_rate).
+inline constexpr double kMinRate = 1;
+
 /// @brief A kinematic robot: velocity bounds, the control period and the measurement noise.
 template <typename Scalar>
 struct KinematicRobot {
@@ -24,6 +28,10 @@ struct KinematicRobot {
   /// so that the loop stays mean-square stable about the goal (section 10, "Noise and the
   /// period").
   Scalar position_noise = Scalar(0);
+  /// The slowest rate k1 at least [1/s], > 0 (+∞: the sampling bound's): the rate of the
+  /// unsaturated tail to the goal, which moves at about k1 times its distance and brakes at
+  /// k1 times its speed. Docking ends in that tail: at 2 /s (docs/docking.md).
+  Scalar min_rate = Scalar(kMinRate);
 
   /// @throws InvalidParameter naming the first invalid field.
   void validate() const {
@@ -31,6 +39,7 @@ struct KinematicRobot {
     detail::require_positive("KinematicRobot::max_turn_rate", max_turn_rate);
     detail::require_positive("KinematicRobot::control_period", control_period);
     detail::require_non_negative("KinematicRobot::position_noise", position_noise);
+    detail::require_positive_bound("KinematicRobot::min_rate", min_rate);
   }
 };
 
@@ -44,7 +53,8 @@ struct DynamicRobot {
   Scalar max_speed = Scalar(1);          ///< |v| to keep to [m/s], > 0
   Scalar max_turn_rate = Scalar(2);      ///< |ω| to keep to [rad/s], > 0
   Scalar control_period = Scalar(0.01);  ///< T [s], > 0
-  Scalar position_noise = Scalar(0);  ///< σ of the measured x and y [m], ≥ 0: KinematicRobot's
+  Scalar position_noise = Scalar(0);   ///< σ of the measured x and y [m], ≥ 0: KinematicRobot's
+  Scalar min_rate = Scalar(kMinRate);  ///< the reference's k1 at least [1/s], > 0: KinematicRobot's
 
   /// @throws InvalidParameter naming the first invalid field.
   void validate() const {
@@ -55,6 +65,7 @@ struct DynamicRobot {
     detail::require_positive("DynamicRobot::max_turn_rate", max_turn_rate);
     detail::require_positive("DynamicRobot::control_period", control_period);
     detail::require_non_negative("DynamicRobot::position_noise", position_noise);
+    detail::require_positive_bound("DynamicRobot::min_rate", min_rate);
   }
 };
 
@@ -100,9 +111,6 @@ void require_tunable_noise(const char* field, const Scalar& noise) {
 /// by at most half its error, with a one-period delay as well.
 inline constexpr double kMaxGainPeriod = 0.5;
 
-/// @brief The practical mode's slowest rate k1 [1/s] is at least this (section 10, "Tuning").
-inline constexpr double kMinRate = 1;
-
 /// @brief The smallest noise floor r_f with which law (6)'s floored term keeps the sampled loop
 /// mean-square stable about the goal, with margin, under position noise @p sigma [m] at period
 /// @p period [s]: √(2 k2 σ3 √(T / (2 k1))), σ3 = 2 σ (section 10, "Noise and the period").
@@ -119,7 +127,7 @@ Scalar noise_floor_for(const FlooredInvariantGains<Scalar>& gains, const Scalar&
 
 /// @brief The practical kinematic controller's parameters for @p robot.
 ///
-/// k1 = min(max(ω_max, v_max / 1 m, kMinRate), kMaxGainPeriod / (3 T)): a heading error of 1 rad
+/// k1 = min(max(ω_max, v_max / 1 m, min_rate), kMaxGainPeriod / (3 T)): a heading error of 1 rad
 /// asks for the full turn rate and a position error of 1 m for the full speed; k2 = 3 k1 (> 2 k1:
 /// bounded turning, > k1: Prop. 3.2's invariance); escape rate k2; η̄ = 4, η_e = 2, h = 2 (η̄ trades
 /// the escape's detour against the time law (6) needs to bring |η| down; section 10, "Tuning");
@@ -141,11 +149,10 @@ PracticalKinematicParams<Scalar> tune_practical(const KinematicRobot<Scalar>& ro
   PracticalKinematicParams<Scalar> p;  // η̄, η_e, h, a_max and r_f: the defaults
   // A heading error of 1 rad asks for at least the full turn rate and a position error of 1 m
   // for at least the full speed (x1 is in rad, x2 in m): neither bound is left idle. At least
-  // kMinRate: below it the unsaturated tail to the goal (ln(100) / k1 from 1 m to 1 cm) is what
+  // min_rate: below it the unsaturated tail to the goal (ln(100) / k1 from 1 m to 1 cm) is what
   // a slow robot's time is made of.
-  const Scalar k1 =
-      min(max(max(robot.max_turn_rate, robot.max_speed / Scalar(1)), Scalar(kMinRate)),
-          Scalar(kMaxGainPeriod) / (Scalar(3) * robot.control_period));
+  const Scalar k1 = min(max(max(robot.max_turn_rate, robot.max_speed / Scalar(1)), robot.min_rate),
+                        Scalar(kMaxGainPeriod) / (Scalar(3) * robot.control_period));
   p.invariant.k1 = k1;
   p.invariant.k2 = Scalar(3) * k1;
   p.invariant.noise_floor =
@@ -201,6 +208,7 @@ PracticalDynamicParams<Scalar> tune_practical(const DynamicRobot<Scalar>& robot)
   KinematicRobot<Scalar> reachable;
   reachable.control_period = robot.control_period;
   reachable.position_noise = robot.position_noise;
+  reachable.min_rate = robot.min_rate;
   reachable.max_turn_rate =
       min(robot.max_turn_rate, sqrt(Scalar(EIGEN_PI) * robot.max_torque / robot.model.inertia));
   reachable.max_speed =

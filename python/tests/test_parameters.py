@@ -136,6 +136,22 @@ def test_tuner_raises_the_noise_floor_with_the_position_noise() -> None:
         uc.tune_practical(uc.KinematicRobot(position_noise=0.2))
 
 
+def test_tuner_raises_k1_to_the_min_rate() -> None:
+    # The docking robot (0.25 m/s, 0.75 rad/s, 50 Hz): k1 = 1 /s by default, 2 with min_rate 2,
+    # and the sampling bound 0.5 / (3 T) at most.
+    robot = uc.KinematicRobot(max_speed=0.25, max_turn_rate=0.75, control_period=0.02)
+    assert robot.min_rate == 1.0
+    assert uc.tune_practical(robot).invariant.k1 == 1.0
+    robot.min_rate = 2.0
+    assert uc.tune_practical(robot).invariant.k1 == 2.0
+    robot.min_rate = 100.0
+    assert uc.tune_practical(robot).invariant.k1 == pytest.approx(0.5 / 0.06, rel=1e-12)
+    heavy = uc.DynamicRobot(max_speed=0.25, max_turn_rate=0.75, control_period=0.02, min_rate=2.0)
+    assert uc.tune_practical(heavy).kinematic.invariant.k1 == 2.0
+    with pytest.raises(uc.InvalidParameter, match="DynamicRobot::min_rate"):
+        uc.tune_practical(uc.DynamicRobot(min_rate=0.0))
+
+
 def test_practical_loop_params_stop_on_the_window_mean() -> None:
     p = uc.practical_loop_params()
     assert p.stop_at_goal and p.settle_updates == 3

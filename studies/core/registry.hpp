@@ -64,6 +64,7 @@ inline uc::PracticalKinematicParamsd tuned_kinematic(const Robot& r) {
   robot.max_turn_rate = r.limit_b;
   robot.control_period = 1.0 / r.rate;
   robot.position_noise = r.position_noise;  // the tuner raises the noise floor with it
+  robot.min_rate = r.min_rate;
   return uc::tune_practical(robot);
 }
 
@@ -79,6 +80,7 @@ inline uc::PracticalDynamicParamsd tuned_dynamic(const Robot& r) {
   robot.max_turn_rate = r.turn_cap;
   robot.control_period = 1.0 / r.rate;
   robot.position_noise = r.position_noise;
+  robot.min_rate = r.min_rate;
   uc::PracticalDynamicParamsd params = uc::tune_practical(robot);
   params.model.mass *= r.mass_factor;
   params.model.inertia *= r.inertia_factor;

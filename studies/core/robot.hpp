@@ -8,6 +8,7 @@
 
 #include "core/starts.hpp"
 #include "unicycle_control/goal_frame.hpp"
+#include "unicycle_control/practical_tuning.hpp"
 #include "unicycle_control/state.hpp"
 
 namespace studies {
@@ -30,6 +31,7 @@ struct Robot {
   double observer_ratio = 0;  // force-driven practical mode: b_d / min(b_v, b_w), >= 0
   double rate = 100;          // control rate [Hz]
   double position_noise = 0;  // sigma of x, y the tuner is told [m]
+  double min_rate = unicycle_control::kMinRate;  // the tuner's KinematicRobot::min_rate [1/s]
   // The practical mode's goal tolerance (its loop stops within it) [m, rad]; 0: that of
   // practical_loop_params() (1 cm, 1 degree).
   double stop_position = 0, stop_heading = 0;
