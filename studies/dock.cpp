@@ -76,9 +76,12 @@ struct Options {
   double approach_distance = uc::DockingParamsd{}.approach_distance;
   double freeze_distance = uc::DockingParamsd{}.freeze_distance;
   double freeze_sigma_ratio = uc::DockingParamsd{}.freeze_sigma_ratio;
+  double contact_speed = uc::DockingParamsd{}.contact_speed;
+  double insertion_rate = uc::DockingParamsd{}.insertion_rate;
   std::string summary, csv, paths;
   long path_runs = 0;
   double observer = 0;  // --observer: the force-driven practical mode's b_d / min(b_v, b_w)
+  double min_rate = 2;  // --min-rate: the practical mode's KinematicRobot::min_rate [1/s]
   // --plant mujoco: the force-driven robots' plant, and the robot it is (limits, identified m, I)
   std::shared_ptr<const studies::PlantFactory> plant;
   studies::Robot plant_robot;
@@ -162,6 +165,8 @@ uc::DockingParamsd docking_params(const Options& o, bool backward) {
   d.approach_distance = o.approach_distance;
   d.freeze_distance = o.freeze_distance;
   d.freeze_sigma_ratio = o.freeze_sigma_ratio;
+  d.contact_speed = o.contact_speed;
+  d.insertion_rate = o.insertion_rate;
   d.direction = backward ? uc::DockDirection::kBackward : uc::DockDirection::kForward;
   return d;
 }
@@ -524,6 +529,17 @@ Options parse(int argc, char** argv) {
                  "DockingParams::freeze_sigma_ratio (large: no wait)")
       ->check(cli::positive())
       ->capture_default_str();
+  app.add_option("--contact-speed", o.contact_speed, "DockingParams::contact_speed [m/s]")
+      ->check(cli::positive())
+      ->capture_default_str();
+  app.add_option("--insertion-rate", o.insertion_rate, "DockingParams::insertion_rate [1/s]")
+      ->check(cli::positive())
+      ->capture_default_str();
+  app.add_option("--min-rate", o.min_rate,
+                 "the practical mode's tuning: KinematicRobot::min_rate, DynamicRobot::min_rate "
+                 "[1/s] (the tuner default 1)")
+      ->check(cli::positive())
+      ->capture_default_str();
   app.add_option("--rate", o.rate, "control rate [Hz]")
       ->check(cli::number([](double v) { return v >= 1 && v <= 1000; }, "must be 1..1000 Hz"))
       ->capture_default_str();
@@ -632,6 +648,7 @@ int dock(const Options& o) {
         for (const std::string& controller : o.controllers) {
           studies::Robot robot = o.plant ? o.plant_robot : robot_named(robot_name, o.rate);
           robot.observer_ratio = o.observer;
+          robot.min_rate = o.min_rate;
           Setup s{&o, robot, perception, direction == "backward", controller};
           std::vector<DockOutcome> results(static_cast<std::size_t>(o.samples));
           std::vector<std::vector<std::array<double, 4>>> traces(
@@ -716,6 +733,19 @@ int dock(const Options& o) {
       }
     }
   }
+  // What no docking can beat: the straight line to the dock at the robot's full speed (the
+  // same starts both ways).
+  std::printf("\nThe straight line to the dock at full speed, p90 over the starts:");
+  for (const std::string& robot_name : o.robots) {
+    const studies::Robot robot = o.plant ? o.plant_robot : robot_named(robot_name, o.rate);
+    streaming::PrintedQuantiles straight{"%.2f"};
+    for (long k = 0; k < o.samples; ++k) {
+      const uc::Posed start = staging_start(o.seed, k, false);
+      straight.add(std::hypot(start[0], start[1]) / robot.max_speed());
+    }
+    std::printf(" %s %s s;", robot_name.c_str(), fmt("%.2f", straight.percentile(90)).c_str());
+  }
+  std::printf("\n");
   if (csv) csv->commit();
   if (summary) summary->commit();
   if (paths) paths->commit();

@@ -218,6 +218,39 @@ TEST_CASE("the lead point waits at the freeze distance until the estimate is goo
   }
 }
 
+TEST_CASE("docking reports its goal reached only at the docked pose", "[docking]") {
+  // A robot standing where the lead point waits has reached its loop's goal, not the dock: the
+  // docking loop says running until it is docked, then goal reached.
+  const double sigma = std::ldexp(1.0, -8), dt = std::ldexp(1.0, -6);
+  DockingParamsd d;
+  d.freeze_distance = 0.125;
+  d.freeze_sigma_ratio = 0.25;  // 16 measurements: one is not enough
+  d.max_freeze_wait = 1.0;
+  KinematicDocking loop(kinematic_params(), docking_loop_params(), d);
+  loop.perceive(Posed(0, 0, 0), sigma, 0.01, 0);
+  double t = 0;
+  loop.update(t, Posed(-0.125, 0, 0));  // on the axis at the freeze distance
+  REQUIRE(loop.phase() == DockingPhase::kInsertion);
+  REQUIRE(loop.lead() == d.freeze_distance);
+  for (int k = 0; k < 20; ++k) {
+    t += dt;
+    CHECK(loop.update(t, Posed(-0.125, 0, 0)).status == LoopStatus::kRunning);
+  }
+  REQUIRE(loop.lead() == d.freeze_distance);  // still waiting
+  CHECK(loop.loop().goal_reached());          // at the lead point
+  CHECK(loop.loop().status() == LoopStatus::kGoalReached);
+  CHECK_FALSE(loop.docked());
+  // At the dock after the wait: goal reached exactly when docked.
+  bool docked = false;
+  for (int k = 0; k < 2000 && !docked; ++k) {
+    t += dt;
+    const LoopStatus status = loop.update(t, Posed(0, 0, 0)).status;
+    docked = loop.docked();
+    CHECK((status == LoopStatus::kGoalReached) == docked);
+  }
+  CHECK(docked);
+}
+
 TEST_CASE("docking stays on the first leg off the axis or past the dock", "[docking]") {
   KinematicDocking loop(kinematic_params(), docking_loop_params());
   loop.perceive(Posed(0, 0, 0), 0.01, 0.01, 0);
@@ -312,7 +345,8 @@ struct DockRun {
   double lateral_at_020 = -1;  // |y| when first within 0.2 m of the dock along its axis
   double max_along = -1;       // the furthest past the dock along its axis [m]
   bool docked = false;
-  Posed end = Posed::Zero();  // in the dock's frame
+  bool status_is_docked = true;  // every update's status kGoalReached exactly when docked()
+  Posed end = Posed::Zero();     // in the dock's frame
 };
 
 template <typename Controller>
@@ -344,6 +378,8 @@ DockRun dock_from(const Posed& dock, const Posed& start, bool backward) {
     run.max_along = std::max(run.max_along, in_dock[0]);
     if (run.lateral_at_020 < 0 && in_dock[0] >= -0.2) run.lateral_at_020 = std::abs(in_dock[1]);
     run.docked = loop.docked();
+    run.status_is_docked =
+        run.status_is_docked && ((r.status == LoopStatus::kGoalReached) == run.docked);
   };
   const auto actuate = [](double, const State&, const auto& command) { return command; };
   State end;
@@ -364,6 +400,7 @@ void require_docked_straight_in(const DockRun& run, bool backward) {
   CHECK(run.max_along <= 0.01);       // never past the dock by more than its 1 cm
   CHECK(run.lateral_at_020 <= 0.01);  // on the axis for the last 0.2 m
   CHECK(run.docked);
+  CHECK(run.status_is_docked);
   CHECK(std::abs(run.end[0]) <= 0.01);
   CHECK(std::abs(run.end[1]) <= 0.005);
   CHECK(std::abs(wrap_angle(run.end[2] - (backward ? kPi : 0))) <= kDegree);

@@ -61,8 +61,9 @@ struct DockingParams {
   /// The speed at which the second leg's goal comes in to the dock [m/s], > 0 (+∞: the goal is
   /// the docked pose from the start of the leg). The goal is a lead point on the axis that starts
   /// at the robot and moves in at max(contact_speed, insertion_rate · its distance): a robot
-  /// that would approach faster follows it, and meets the dock at about this speed.
-  Scalar contact_speed = Scalar(0.05);
+  /// that would approach faster follows it, and meets the dock at about this speed, a little
+  /// more where it lags (0.03: 60 % of the 0.05 m/s a dock is commonly met at).
+  Scalar contact_speed = Scalar(0.03);
   /// The lead point's rate of approach, its speed over its distance from the dock [1/s], > 0.
   Scalar insertion_rate = Scalar(2);
   /// The lead point waits at freeze_distance until the dock estimate's position σ is at most
@@ -152,7 +153,8 @@ class DockingLoop {
   }
 
   /// @brief One control period: the loop's update() towards the current leg's goal, or zero
-  /// before the dock is seen.
+  /// before the dock is seen. The status is LoopStatus::kGoalReached only once docked(): where
+  /// the loop has reached the approach pose, or a lead point not yet in, it is kRunning.
   Output update(const Scalar& t, const State& measured) noexcept {
     if (phase_ == DockingPhase::kWaiting) {
       return {Input::Zero(), Law::kSingularity, LoopStatus::kRunning};
@@ -211,7 +213,11 @@ class DockingLoop {
       }
       last_t_ = t;
     }
-    return loop_.update(t, measured);
+    Output out = loop_.update(t, measured);
+    // The loop reaches goals of its own on the way, the approach pose and a lead point that
+    // waits: only the docked pose is the docking loop's.
+    if (out.status == LoopStatus::kGoalReached && !docked()) out.status = LoopStatus::kRunning;
+    return out;
   }
 
   /// @brief Forgets the dock's estimate and resets the loop.
