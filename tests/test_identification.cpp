@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <random>
+#include <sstream>
 #include <string>
 
 #include "unicycle_control/error.hpp"
@@ -221,6 +222,12 @@ TEST_CASE("identify dynamics refuses a record it cannot fit and names the field"
     ExcitationRecordd r = good;
     r.time[7] = r.time[6];
     CHECK(field_of(r) == "ExcitationRecord::time");
+    // the message names the sample and the one before it, whose time it must exceed
+    std::ostringstream before;
+    before.precision(17);
+    before << r.time[6];
+    CHECK_THROWS_WITH(identify_dynamics(r), Catch::Contains("must be > the sample before it, " +
+                                                            before.str() + " (sample 7)"));
   }
   {
     ExcitationRecordd r = good;  // no force: the linear channel is not excited

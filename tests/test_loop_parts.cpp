@@ -180,6 +180,12 @@ TEST_CASE("heading unwrapper adds wrapped changes so turns add up across pi", "[
     h.update(std::remainder(truth, 2 * kPi) + 2 * kPi * (i % 3));
   }
   CHECK(h.heading() == Approx(truth).margin(1e-11));
+  // shift() moves the continuous heading, not the last measurement, and returns it: a goal
+  // heading turned by -0.2 adds 0.2, and the next update adds only the measured change.
+  const double last = std::remainder(truth, 2 * kPi) + 2 * kPi * (39 % 3);
+  CHECK(h.shift(0.2) == Approx(truth + 0.2).margin(1e-11));
+  CHECK(h.heading() == Approx(truth + 0.2).margin(1e-11));
+  CHECK(h.update(last + 0.1) == Approx(truth + 0.3).margin(1e-11));
 }
 
 TEST_CASE("safety monitor measures from the goal frame and trips for good", "[parts]") {
