@@ -59,6 +59,27 @@ def fail(message):
     sys.exit(2)
 
 
+# Issue 23's operators, reported apart from the others as well as with them: a field or a local
+# replaced by a sibling of the same type, and a latch or state member that forgets.
+SUBSTITUTION_OPERATORS = ("subst-member", "subst-local", "latch-drop")
+
+
+def score_lines(results):
+    """The score of every mutant, of the substitution operators and of the others: one line each,
+    `name: P% (killed / non-equivalent)`. A timeout counts as killed; equivalent and
+    non-compiling mutants are not scored. results: (operator, status) pairs."""
+    def score(rows):
+        killed = sum(1 for _, status in rows if status in ("killed", "timeout"))
+        scored = killed + sum(1 for _, status in rows if status == "survived")
+        return f"{100.0 * killed / scored if scored else 100.0:.1f}% ({killed} / {scored})"
+    rows = list(results)
+    subst = [r for r in rows if r[0] in SUBSTITUTION_OPERATORS]
+    others = [r for r in rows if r[0] not in SUBSTITUTION_OPERATORS]
+    return [f"  all operators: {score(rows)}",
+            f"  substitution ({', '.join(SUBSTITUTION_OPERATORS)}): {score(subst)}",
+            f"  the others: {score(others)}"]
+
+
 def load_equivalents(path):
     """{mutant id: reason} from equivalent.txt (`id  reason`, # comments)."""
     out = {}
@@ -458,6 +479,8 @@ def main():
         f"equivalent {counts.get('equivalent', 0)}, not compiling "
         f"{counts.get('not-compiling', 0)}")
     log(f"mutation score: {score:.1f}% ({killed} / {scored} non-equivalent) in {minutes:.1f} min")
+    for line in score_lines((m.operator, r["status"]) for m, r in results):
+        log(line)
     if args.min_score is not None and score < args.min_score:
         log(f"mutation score {score:.1f}% is below --min-score {args.min_score}")
         return 1

@@ -5,6 +5,7 @@ import unittest
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import mutants  # noqa: E402
+import mutate  # noqa: E402
 
 
 def mutated(code, operator):
@@ -118,6 +119,23 @@ class GeneratorTest(unittest.TestCase):
             code.replace("tripped_ = a ||\n             b;", ""),
             code.replace("reached_ || inside", "inside"),
             code.replace("!latched_ && ok", "ok")})
+
+
+class ScoreTest(unittest.TestCase):
+    def test_substitution_operators_are_scored_apart_and_with_the_others(self):
+        results = [("subst-member", "killed"), ("subst-member", "survived"),
+                   ("latch-drop", "timeout"), ("subst-local", "equivalent"),
+                   ("arith", "killed"), ("arith", "killed"), ("const", "survived"),
+                   ("drop-stmt", "not-compiling")]
+        self.assertEqual(mutate.score_lines(results), [
+            "  all operators: 66.7% (4 / 6)",
+            "  substitution (subst-member, subst-local, latch-drop): 66.7% (2 / 3)",
+            "  the others: 66.7% (2 / 3)"])
+        only_arith = [("arith", "killed"), ("arith", "survived"), ("arith", "survived")]
+        self.assertEqual(mutate.score_lines(only_arith), [
+            "  all operators: 33.3% (1 / 3)",
+            "  substitution (subst-member, subst-local, latch-drop): 100.0% (0 / 0)",
+            "  the others: 33.3% (1 / 3)"])
 
 
 if __name__ == "__main__":
