@@ -3,6 +3,7 @@
 
     python3 tests/mutation/mutate.py [--build-dir DIR] [--jobs N] [--sample N --seed S]
                                      [--files GLOB] [--min-score PCT] [--report FILE] [--rerun REPORT]
+                                     [--resume REPORT]
                                      [--list]
 
 It generates one-token mutants of include/unicycle_control/**/*.hpp (mutants.py: operator and
@@ -78,6 +79,20 @@ def score_lines(results):
     return [f"  all operators: {score(rows)}",
             f"  substitution ({', '.join(SUBSTITUTION_OPERATORS)}): {score(subst)}",
             f"  the others: {score(others)}"]
+
+
+def carry_over(earlier, mutants, keep_survivors):
+    """Split mutants into those to run and those whose result an earlier report already holds.
+
+    earlier: {id: result} of that report. A result is carried when its id (which names the
+    mutated line's text) is among today's mutants, and, unless keep_survivors, it did not
+    survive. Returns (to run, [(mutant, result) carried], [ids of the report now gone])."""
+    by_id = {m.ident: m for m in mutants}
+    gone = [i for i in earlier if i not in by_id]
+    carried = [(by_id[i], r) for i, r in earlier.items()
+               if i in by_id and (keep_survivors or r["status"] != "survived")]
+    kept = {m.ident for m, _ in carried}
+    return [m for m in mutants if m.ident not in kept], carried, gone
 
 
 def load_equivalents(path):
@@ -270,6 +285,10 @@ def main():
     parser.add_argument("--rerun", metavar="REPORT",
                         help="run only what survived in this earlier --report or is new since, "
                              "and count its other results")
+    parser.add_argument("--resume", metavar="REPORT",
+                        help="continue an interrupted run: carry over every result of this "
+                             "earlier --report whose line is unchanged, survivors included, "
+                             "and run the rest")
     parser.add_argument("--list", action="store_true", help="list the mutants and stop")
     parser.add_argument("--equivalents", default=os.path.join(HERE, "equivalent.txt"))
     args = parser.parse_args()
@@ -295,18 +314,18 @@ def main():
         mutants = sorted(random.Random(args.seed).sample(mutants, args.sample),
                          key=lambda m: (m.path, m.start))
     carried = []  # (mutant, result) of an earlier run, counted but not run again
-    if args.rerun:
-        with open(args.rerun, encoding="utf-8") as f:
+    if args.rerun and args.resume:
+        fail("--rerun and --resume: give one")
+    earlier_report = args.rerun or args.resume
+    if earlier_report:
+        with open(earlier_report, encoding="utf-8") as f:
             earlier = {r["id"]: r for r in map(json.loads, f)}
         # A mutant's id names its line's text: a result is carried over only for a line that
-        # is still there, unchanged. Mutants of new or changed lines are run.
-        by_id = {m.ident: m for m in mutants}
-        gone = [i for i in earlier if i not in by_id]
-        carried = [(by_id[i], r) for i, r in earlier.items()
-                   if i in by_id and r["status"] != "survived"]
-        kept = {m.ident for m, _ in carried}
-        mutants = [m for m in mutants if m.ident not in kept]
-        log(f"--rerun: {len(mutants)} mutants run (survivors of {args.rerun} and new lines), "
+        # is still there, unchanged. Mutants of new or changed lines are run; --rerun runs the
+        # survivors again too (against tests that may have changed since).
+        mutants, carried, gone = carry_over(earlier, mutants, keep_survivors=bool(args.resume))
+        what = "survivors of it and new lines" if args.rerun else "not in it"
+        log(f"--{'rerun' if args.rerun else 'resume'}: {len(mutants)} mutants run ({what}), "
             f"{len(carried)} results carried over, {len(gone)} of its mutants gone with their "
             f"lines")
     equivalents = load_equivalents(args.equivalents)
@@ -456,6 +475,8 @@ def main():
         for m, r in carried:
             if r["status"] == "equivalent" and m.ident not in equivalents_now:
                 r = dict(r, status="survived")
+            elif r["status"] == "survived" and m.ident in equivalents_now:  # --resume
+                r = dict(r, status="equivalent", by=equivalents_now[m.ident])
             results.append((m, r))
     counts = {}
     for _, r in results:

@@ -138,5 +138,35 @@ class ScoreTest(unittest.TestCase):
             "  the others: 33.3% (1 / 3)"])
 
 
+class CarryOverTest(unittest.TestCase):
+    def setUp(self):
+        code = "int a = 1;\nint b = 2;\n"
+        self.mutants = [m for m in mutants.generate("x.hpp", code) if m.operator == "const"]
+        self.assertEqual(len(self.mutants), 2)
+        first, second = self.mutants
+        self.earlier = {first.ident: {"status": "survived"}, second.ident: {"status": "killed"},
+                        "x.hpp:0000000000:0:const:0:1": {"status": "killed"}}
+
+    def test_rerun_runs_the_survivors_again_and_carries_the_rest(self):
+        run, carried, gone = mutate.carry_over(self.earlier, self.mutants, keep_survivors=False)
+        self.assertEqual([m.ident for m in run], [self.mutants[0].ident])
+        self.assertEqual([(m.ident, r["status"]) for m, r in carried],
+                         [(self.mutants[1].ident, "killed")])
+        self.assertEqual(gone, ["x.hpp:0000000000:0:const:0:1"])
+
+    def test_resume_carries_the_survivors_too(self):
+        run, carried, _ = mutate.carry_over(self.earlier, self.mutants, keep_survivors=True)
+        self.assertEqual(run, [])
+        self.assertEqual(sorted(r["status"] for _, r in carried), ["killed", "survived"])
+
+    def test_a_changed_line_is_run_again(self):
+        changed = [m for m in mutants.generate("x.hpp", "int a = 1;\nint b = 3;\n")
+                   if m.operator == "const"]
+        run, carried, gone = mutate.carry_over(self.earlier, changed, keep_survivors=True)
+        self.assertEqual([m.ident for m in run], [changed[1].ident])
+        self.assertEqual(len(carried), 1)
+        self.assertIn(self.mutants[1].ident, gone)
+
+
 if __name__ == "__main__":
     unittest.main()
