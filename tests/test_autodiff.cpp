@@ -7,11 +7,16 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdio>
 #include <limits>
+#include <string>
 #include <vector>
 
+#include "unicycle_control/detail/numeric.hpp"
+#include "unicycle_control/detail/validation.hpp"
 #include "unicycle_control/dynamic_laws.hpp"
 #include "unicycle_control/dynamic_model.hpp"
+#include "unicycle_control/error.hpp"
 #include "unicycle_control/kinematic_laws.hpp"
 #include "unicycle_control/kinematic_model.hpp"
 #include "unicycle_control/rk4.hpp"
@@ -155,5 +160,41 @@ TEST_CASE("transforms models and laws 7 8 9 with AutoDiff match central differen
                                                   0.0, q, 0.01);
                                             },
                                             s)));
+  }
+}
+
+TEST_CASE("finiteness and NaN tests of a scalar other than float and double", "[autodiff]") {
+  // Neither float nor double: the generic branch, x - x == 0 and x != x.
+  const auto check = [](auto type) {
+    using S = decltype(type);
+    const double inf = std::numeric_limits<double>::infinity();
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    for (const double finite : {0.0, -0.0, 1.5, -3e300, 4.9e-324}) {
+      CHECK(detail::is_finite(S(finite)));
+      CHECK_FALSE(detail::is_nan(S(finite)));
+    }
+    for (const double infinite : {inf, -inf}) {
+      CHECK_FALSE(detail::is_finite(S(infinite)));
+      CHECK_FALSE(detail::is_nan(S(infinite)));
+    }
+    CHECK_FALSE(detail::is_finite(S(nan)));
+    CHECK(detail::is_nan(S(nan)));
+  };
+  check(AD<2>());
+  check(static_cast<long double>(0));
+}
+
+TEST_CASE("a refusal prints a custom scalar's value with 17 significant digits", "[autodiff]") {
+  for (const double value : {-0.1, -2.0 / 3.0, -1e-300}) {
+    char expected[64];
+    std::snprintf(expected, sizeof expected, "%.17g", value);
+    CHECK(std::string(detail::format_value(AD<2>(value, 2, 0)).c_str()) == expected);
+    try {
+      detail::require_positive("Gains::k1", AD<2>(value));
+      FAIL("no refusal of " << value);
+    } catch (const InvalidParameter& e) {
+      CHECK(std::string(e.what()).find(std::string("Gains::k1 = ") + expected + " ") !=
+            std::string::npos);
+    }
   }
 }

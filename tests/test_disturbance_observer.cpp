@@ -313,6 +313,100 @@ TEST_CASE("disturbance observer loop state resets with the loop and survives goa
   CHECK(!loop.disturbance().primed);
 }
 
+TEST_CASE("the loop's observer runs at any positive bandwidth and at updates later than its last",
+          "[practical][observer]") {
+  // The loop's estimate against the controller's own observe(), step by step. Three loops: b_d
+  // = 0.5 (below 1, and distinct from b_v and b_ω), goal updates stamped at the update's own
+  // time (zero latency), and a second measurement at an update's time, which is not taken.
+  PracticalDynamicParamsd p = distinct_params();
+  p.disturbance_bandwidth = 0.5;
+  const PracticalDynamicControllerd c(p);
+  const DynamicStated s0(1, 0.2, 0.1, 0, 0), s1(1, 0.2, 0.1, 0.01, -0.02),
+      again(1, 0.2, 0.1, 0.03, 0.04), s2(0.99, 0.2, 0.1, 0.02, -0.01);
+  const auto by_hand = [&](const std::vector<std::pair<DynamicStated, Wrenchd>>& taken,
+                           double dt) {
+    DisturbanceEstimated e;
+    for (const auto& [state, command] : taken) {
+      e = c.observe(e, state, dt);
+      e.command = command;
+    }
+    return e;
+  };
+  {
+    ControlLoop<PracticalDynamicControllerd> loop(p);
+    const auto first = loop.update(0, s0);
+    const auto second = loop.update(0.01, s1);
+    const DisturbanceEstimated e = by_hand({{s0, first.command}, {s1, second.command}}, 0.01);
+    CHECK(e.wrench != Wrenchd::Zero());
+    CHECK(loop.disturbance().wrench == e.wrench);
+  }
+  {
+    ControlLoop<PracticalDynamicControllerd> loop(p);
+    const Posed goal(0.001, 0.002, 0.003);
+    CHECK(loop.update_goal(goal, 0.0) == GoalUpdate::kUpdated);
+    const auto first = loop.update(0, s0);
+    CHECK(loop.update_goal(goal, 0.01) == GoalUpdate::kUpdated);
+    const auto second = loop.update(0.01, s1);
+    CHECK(loop.update_goal(goal, 0.02) == GoalUpdate::kUpdated);
+    loop.update(0.02, s2);
+    // observe() reads the speeds alone, which the goal's frame leaves as they are.
+    const DisturbanceEstimated e =
+        by_hand({{s0, first.command}, {s1, second.command}, {s2, Wrenchd::Zero()}}, 0.01);
+    CHECK(loop.disturbance().wrench == e.wrench);
+    CHECK(loop.disturbance().wrench != Wrenchd::Zero());
+  }
+  {
+    ControlLoop<PracticalDynamicControllerd> loop(p);
+    const auto first = loop.update(0, s0);
+    loop.update(0.01, s1);
+    const auto repeated = loop.update(0.01, again);  // the same instant, measured again
+    CHECK(loop.disturbance().speed == Velocityd(s1[3], s1[4]));  // the first's speed kept
+    CHECK(loop.disturbance().command == repeated.command);       // the command held from here
+    loop.update(0.02, s2);
+    const DisturbanceEstimated e =
+        by_hand({{s0, first.command}, {s1, repeated.command}, {s2, Wrenchd::Zero()}}, 0.01);
+    CHECK(loop.disturbance().wrench == e.wrench);
+  }
+}
+
+TEST_CASE("the loop keeps no disturbance estimate with the observer off", "[practical][observer]") {
+  PracticalDynamicParamsd p = distinct_params();
+  p.disturbance_bandwidth = 0;
+  ControlLoop<PracticalDynamicControllerd> loop(p);
+  loop.update(0, DynamicStated(1, 0.2, 0.1, 0, 0));
+  const auto out = loop.update(0.01, DynamicStated(1, 0.2, 0.1, 0.01, -0.02));
+  CHECK_FALSE(loop.disturbance().primed);
+  CHECK(loop.disturbance().wrench == Wrenchd::Zero());
+  CHECK(loop.disturbance().speed == Velocityd::Zero());
+  CHECK(loop.disturbance().command == out.command);
+}
+
+TEST_CASE("the loop with an observer keeps the law's hysteresis", "[practical][observer]") {
+  // η̄ = 4, h = 2: a state at |η| ≈ 5 is the singularity law's for the memoryless rule and the
+  // invariant law's after the invariant law; the loop feeds its last law, observer or not.
+  for (const double bandwidth : {0.0, 6.0}) {
+    INFO("disturbance_bandwidth " << bandwidth);
+    PracticalDynamicParamsd p = distinct_params();
+    p.disturbance_bandwidth = bandwidth;
+    const PracticalDynamicControllerd c(p);
+    const auto state = [](double x3) {
+      DynamicStated s = DynamicStated::Zero();
+      s.head<3>() = pose_from_integrator(IntegratorStated(0.6, 0.8, x3));  // r = 1
+      return s;
+    };
+    const DynamicStated near = state(0.5), band = state(5.0);
+    REQUIRE(c.reference(near).law == Law::kInvariant);
+    REQUIRE(c.reference(band).law == Law::kSingularity);
+    REQUIRE(c.reference(band, Law::kInvariant).law == Law::kInvariant);
+    ControlLoop<PracticalDynamicControllerd> loop(p);
+    CHECK(loop.update(0, near).law == Law::kInvariant);
+    CHECK(loop.update(0.01, band).law == Law::kInvariant);
+    CHECK(loop.switch_count() == 0);
+    ControlLoop<PracticalDynamicControllerd> fresh(p);
+    CHECK(fresh.update(0, band).law == Law::kSingularity);
+  }
+}
+
 TEST_CASE("disturbance observer settles sooner against drag the model lacks",
           "[practical][observer]") {
   // Linear drag (5 N s/m, 1.5 N m s/rad: proportional tracking's steady lag is d / (m b + d),

@@ -467,6 +467,16 @@ TEST_CASE("docking places the approach pose behind a robot that starts in front 
     loop.update(0.02, at(0.3, 0.0));  // placed once: a later pose does not move it
     CHECK(-to_goal_frame(loop.loop().goal(), dock)[0] == Approx(expected).margin(1e-12));
   }
+  // Exactly approach_distance + |y| in front (0.6 + 0.25 = 0.85 in binary too, the dock at the
+  // origin so that its frame adds no rounding) is not less: approach_distance.
+  for (const auto& [along, expected] :
+       {std::pair{0.85, 0.6}, std::pair{0.85 - 1e-9, 0.85 - 1e-9 + 0.25}}) {
+    KinematicDocking loop(kinematic_params(), docking_loop_params(), {});
+    loop.perceive(Posed(0, 0, 0), 0.002, 0.01, 0);
+    loop.update(0, Posed(-along, 0.25, 0.1));
+    INFO("along " << along);
+    CHECK(-loop.loop().goal()[0] == Approx(expected).margin(1e-12));
+  }
   // A dock seen beyond the loop's jump bound restarts the manoeuvre: the pose is placed again,
   // for where the robot is relative to the new estimate.
   const Posed first(dock[0] + c, dock[1] + s, dock[2]);  // 1 m further along the same axis

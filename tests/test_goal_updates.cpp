@@ -218,6 +218,31 @@ TEST_CASE("a goal update beyond a jump bound restarts the loop and says so", "[g
   CHECK(loop.update_goal(Posed(0, 0, -kPi + 0.04)) == GoalUpdate::kUpdated);
 }
 
+TEST_CASE("a goal update that moves exactly a jump bound is taken without a restart",
+          "[goal-update]") {
+  // "More than this" restarts: at the bound it is an update (0.5 and 0.25 are exact in binary).
+  ControlLoopParamsd params;
+  params.goal_jump_distance = 0.5;
+  params.goal_jump_heading = 0.25;
+  ControlLoop<KinematicControllerd> loop({}, params);
+  loop.set_goal(Posed(0, 0, 0));
+  loop.update(0, Posed(1, 0.2, 0.1));
+  CHECK(loop.update_goal(Posed(0.5, 0, 0)) == GoalUpdate::kUpdated);
+  CHECK(loop.update_goal(Posed(0.5, 0, 0.25)) == GoalUpdate::kUpdated);
+  CHECK(loop.update_goal(Posed(0.5, -0.5, 0.25)) == GoalUpdate::kUpdated);
+  CHECK(loop.update_goal(Posed(0.5, -0.5, 0)) == GoalUpdate::kUpdated);
+  CHECK(loop.update_goal(Posed(0.5, 0.0000001, 0)) == GoalUpdate::kRestarted);
+}
+
+TEST_CASE("a new loop takes a stamped goal update of any time", "[goal-update]") {
+  // No estimate taken yet, so none is older: a negative stamp (a clock started before the
+  // loop's) is taken.
+  ControlLoop<KinematicControllerd> loop;
+  CHECK(loop.update_goal(Posed(0.01, 0, 0), -3.0) == GoalUpdate::kUpdated);
+  CHECK(loop.goal() == Posed(0.01, 0, 0));
+  CHECK(loop.update_goal(Posed(0.02, 0, 0), -4.0) == GoalUpdate::kStale);
+}
+
 TEST_CASE("stamped goal updates never move the goal back and bad ones are ignored",
           "[goal-update]") {
   ControlLoop<KinematicControllerd> loop;

@@ -124,6 +124,25 @@ TEST_CASE("goal reached and the stop at the goal stay latched until reset or set
   }
 }
 
+TEST_CASE("the safety guard watches a loop that stopped at its goal on its first update",
+          "[slips]") {
+  // Started at the goal with stop_at_goal, the loop never runs the controller; the guard still
+  // has the run's start, max(0, 1 m) = 1 m, and a robot dragged 3.5 m from the goal (> 3 x 1 m)
+  // or turned by more than 2 rad trips it; within both bounds it does not.
+  ControlLoopParamsd lp;
+  lp.stop_at_goal = true;
+  lp.safety = SafetyGuardd{3, 2};
+  for (const Posed& dragged : {Posed(3.5, 0, 0), Posed(0, 0, 2.5)}) {
+    ControlLoop<KinematicControllerd> loop(KinematicControllerParamsd{}, lp);
+    CHECK(loop.update(0.0, Posed(0, 0, 0)).status == LoopStatus::kGoalReached);
+    CHECK(loop.update(0.01, Posed(2.9, 0, 1.9)).status == LoopStatus::kGoalReached);
+    const auto out = loop.update(0.02, dragged);
+    CHECK(out.status == LoopStatus::kSafetyStop);
+    CHECK(loop.safety_stopped());
+    CHECK(out.command.isZero());
+  }
+}
+
 TEST_CASE("practical dynamic tracking uses the speed bandwidth on F and the turn bandwidth on N",
           "[slips]") {
   // m 7, I 3, b_v 4, b_w 9 and bounds that do not clamp: F = m b_v (v_ref − v),

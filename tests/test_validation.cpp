@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
+#include <new>
 #include <functional>
 #include <limits>
 #include <optional>
@@ -555,6 +557,45 @@ TEST_CASE("documented defaults of every parameter struct", "[validation]") {
   CHECK(DynamicModelParamsd{}.inertia == 15.0);
   CHECK(HeadingTrigd::kMaxSeriesStep == 1.0 / 32);
   CHECK(HeadingTrigd::kMaxShortSeriesStep == 1.0 / 256);
+  const double pi = 3.141592653589793;
+  CHECK(practical.invariant.floor_eta == 1.0);
+  CHECK(practical.invariant.drive_first);
+  CHECK(practical.invariant.turn_threshold == 0.25);
+  CHECK(practical.invariant.line_eta == practical.singularity.eta_exit);  // "the escape's η_e"
+  const KinematicRobotd robot;
+  // "The tuner takes L = v_max / ω_max."
+  CHECK(practical.singularity.turn_length == robot.max_speed / robot.max_turn_rate);
+  CHECK(robot.max_speed == 1.0);
+  CHECK(robot.max_turn_rate == 2.0);
+  CHECK(robot.control_period == 0.01);
+  CHECK(robot.position_noise == 0.0);
+  CHECK(robot.min_rate == 1.0);
+  const DynamicRobotd dynamic_robot;
+  CHECK(dynamic_robot.max_force == 20.0);
+  CHECK(dynamic_robot.max_torque == 20.0);
+  CHECK(dynamic_robot.max_speed == 1.0);
+  CHECK(dynamic_robot.max_turn_rate == 2.0);
+  CHECK(dynamic_robot.control_period == 0.01);
+  CHECK(dynamic_robot.position_noise == 0.0);
+  CHECK(dynamic_robot.min_rate == 1.0);
+  CHECK(practical_dynamic.outward_fraction == 0.05);
+  CHECK(practical_dynamic.disturbance_bandwidth == 0.0);  // the observer off
+  CHECK(practical_dynamic.model.inertia == table1::kInertia);
+  CHECK(loop_params.goal_jump_distance == std::numeric_limits<double>::infinity());
+  CHECK(loop_params.goal_jump_heading == std::numeric_limits<double>::infinity());
+  CHECK(StaticPoseFilterParamsd{}.restart_sigmas == 6.0);
+  // docs/docking.md, "The tuning", and the fields' comments.
+  const DockingParamsd docking;
+  CHECK(docking.direction == DockDirection::kForward);
+  CHECK(docking.filter.restart_sigmas == 6.0);
+  CHECK(docking.approach_distance == 0.6);
+  CHECK(docking.axis_lateral == 0.005);
+  CHECK(docking.axis_heading == pi / 180);  // 1°
+  CHECK(docking.freeze_distance == 0.1);
+  CHECK(docking.contact_speed == 0.6 * 0.05);  // 60 % of the 0.05 m/s a dock is met at
+  CHECK(docking.insertion_rate == 2.0);
+  CHECK(docking.freeze_sigma_ratio == 0.15);
+  CHECK(docking.max_freeze_wait == 5.0);
 }
 
 TEST_CASE("error messages print the value with the 17 digits that round-trip a double",
@@ -610,6 +651,27 @@ TEST_CASE("refusal text formats values as an ostream of precision 17 and cuts at
   const std::string fits(detail::Text::kCapacity - 1, 'y');
   exact.append(fits.c_str());
   CHECK(std::string(exact.c_str()) == fits);
+  // "256 bytes, the terminating NUL included": a refusal keeps its first 255 characters.
+  CHECK(cut.size() == 255);
+}
+
+TEST_CASE("an empty refusal text is the empty string whatever its memory held",
+          "[validation]") {
+  alignas(detail::Text) unsigned char memory[sizeof(detail::Text)];
+  std::memset(memory, 'x', sizeof memory);
+  const detail::Text* text = new (memory) detail::Text();
+  CHECK(std::string(text->c_str()).empty());
+  text->~Text();
+}
+
+TEST_CASE("a step count equal to its bound is allowed and one above it is refused",
+          "[validation]") {
+  // round(duration / step) "refused when above max_count": 5 / 0.5 = 10 exactly.
+  CHECK(detail::checked_step_count("f", 0.5, 5.0, 10.0) == 10);
+  CHECK(detail::checked_step_count("f", 0.5, 5.2, 10.0) == 10);  // rounds to 10
+  CHECK_THROWS_WITH(detail::checked_step_count("f", 0.5, 5.5, 10.0),
+                    Catch::Matchers::Contains("f = 0.5") &&
+                        Catch::Matchers::Contains("gives 11 steps, more than the 10 allowed"));
 }
 
 TEST_CASE("each params struct's own validate checks its nested fields", "[validation]") {
@@ -647,6 +709,11 @@ TEST_CASE("each params struct's own validate checks its nested fields", "[valida
   ControlLoopParams<double> l;
   l.tolerance.turn_rate = 0;
   CHECK(names(l, "GoalTolerance::turn_rate"));
+  l = {};
+  l.safety = SafetyGuardd{3, -1};
+  CHECK(names(l, "SafetyGuard::max_heading_change"));
+  l.goal_jump_distance = -1;  // invalid too, but after the guard: the first invalid field named
+  CHECK(names(l, "SafetyGuard::max_heading_change"));
   CHECK_NOTHROW(KinematicControllerParamsd{}.validate());
   CHECK_NOTHROW(DynamicControllerParamsd{}.validate());
   CHECK_NOTHROW(VelocityTrackingParamsd{}.validate());

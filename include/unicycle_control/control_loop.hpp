@@ -171,7 +171,7 @@ class ControlLoop {
       return GoalUpdate::kRestarted;
     }
     goal_ = GoalFrame<Scalar>(goal);
-    if (started_) heading_.shift(-turned);
+    heading_.shift(-turned);  // before the first update: overwritten by its start()
     return GoalUpdate::kUpdated;
   }
 
@@ -265,7 +265,9 @@ class ControlLoop {
   /// @brief The disturbance estimate of a controller with an observer
   /// (PracticalDynamicParams::disturbance_bandwidth > 0): d̂ is zero until the second update
   /// and after reset(), kept across goal updates, frozen while the loop stops at the goal or
-  /// for safety.
+  /// for safety. It moves at updates later than the last it took: a second measurement at the
+  /// same time is not taken (the speed it keeps is the first's). Without the observer (b_d = 0)
+  /// it stays unprimed, d̂ zero, and only its command follows the loop's.
   const Disturbance& disturbance() const noexcept { return disturbance_; }
   /// @brief The goal pose.
   const Pose<Scalar>& goal() const noexcept { return goal_.goal(); }
