@@ -3,7 +3,7 @@
 
     python3 tests/mutation/mutate.py [--build-dir DIR] [--jobs N] [--sample N --seed S]
                                      [--files GLOB] [--min-score PCT] [--report FILE] [--rerun REPORT]
-                                     [--resume REPORT]
+                                     [--resume REPORT] [--ids FILE]
                                      [--list]
 
 It generates one-token mutants of include/unicycle_control/**/*.hpp (mutants.py: operator and
@@ -17,7 +17,11 @@ and for each one rebuilds and runs the tests that can see it:
 - the unit's object is compiled from a worker's private copy of include/ holding the mutant, and
   linked with the objects of the baseline build that do not see it;
 - units run in order of how many mutants they have killed so far, and a mutant killed by one
-  unit (failed test, crash, or ten times the unit's baseline time) is not run on the others.
+  unit (failed test, crash, or ten times the unit's baseline time) is not run on the others;
+- with --coverage, each unit is first built with gcov and run once, and a mutant of a line that
+  some unit executes is run only on the units that execute it (a unit that never runs the line
+  cannot tell the mutant apart; skipping it can only turn a kill into a survivor, never the
+  reverse). Lines no unit has code for (declarations, constants) are run on every unit.
 
 A survivor judged equivalent to the original program is listed in equivalent.txt beside this
 file with the reason; the score is killed / (mutants - equivalent - not compiling).
@@ -95,6 +99,36 @@ def carry_over(earlier, mutants, keep_survivors):
     return [m for m in mutants if m.ident not in kept], carried, gone
 
 
+def covering_units(coverage, path, lines):
+    """The names of the units that can see a mutant of `lines` (1-based) of `path`, or None for
+    every unit that includes the header. coverage: {unit name: {path: {line: count}}}, from gcov.
+
+    A unit sees the mutant when it executed one of its lines (count > 0). Where no unit has
+    data for any of them (no code: a declaration, a constant, a line the compiler folded away),
+    coverage cannot tell, and every unit is run."""
+    executable = any(line in cov.get(path, {}) for cov in coverage.values() for line in lines)
+    if not executable:
+        return None
+    return {name for name, cov in coverage.items()
+            if any(cov.get(path, {}).get(line, 0) > 0 for line in lines)}
+
+
+def parse_gcov_json(document, root):
+    """{repository path: {line: count}} of the library headers in one `gcov -t -j` document."""
+    out = {}
+    prefix = os.path.join(root, "include", "unicycle_control") + os.sep
+    cwd = document.get("current_working_directory", root)
+    for f in document.get("files", []):
+        full = os.path.realpath(os.path.join(cwd, f["file"]))
+        if not full.startswith(prefix):
+            continue
+        lines = out.setdefault(os.path.relpath(full, root), {})
+        for entry in f.get("lines", []):
+            n = entry["line_number"]
+            lines[n] = lines.get(n, 0) + entry["count"]
+    return out
+
+
 def load_equivalents(path):
     """{mutant id: reason} from equivalent.txt (`id  reason`, # comments)."""
     out = {}
@@ -145,6 +179,7 @@ class Unit:
         self.kills_by_header = {}
         self.compile_seconds = 3.0  # refined by every compile
         self.pch = None
+        self.coverage = {}  # {header path: {line: count}} with --coverage
 
     def compile_cmd(self, include_dir, obj, pch=None):
         args = []
@@ -257,6 +292,35 @@ def dependencies(args, directory):
     return headers
 
 
+def measure_coverage(units, work, jobs):
+    """Each unit built with --coverage, run once, and read back with gcov (Unit.coverage)."""
+    cov_dir = os.path.join(work, "coverage")
+    os.makedirs(cov_dir)
+
+    def one(u):
+        safe = re.sub(r"\W", "_", u.name)
+        obj = os.path.join(cov_dir, safe + ".o")
+        binary = os.path.join(cov_dir, safe)
+        steps = [(u.compile_cmd(INCLUDE, obj) + ["--coverage"], u.compile_dir),
+                 (u.link_cmd(obj, binary) + ["--coverage"], u.cwd)]
+        for cmd, cwd in steps:
+            proc = subprocess.run(cmd, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                                  text=True)
+            if proc.returncode != 0:
+                fail(f"coverage build of {u.name} failed:\n{proc.stdout[-2000:]}")
+        code, tail, _ = u.run(binary, timeout=60 * max(1.0, u.baseline_seconds) + 60)
+        if code != 0:
+            fail(f"unit {u.name} fails built with --coverage:\n{tail}")
+        proc = subprocess.run(["gcov", "-t", "-j", "-o", cov_dir, obj], cwd=u.compile_dir,
+                              stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        if proc.returncode != 0:
+            fail(f"gcov of {u.name} failed:\n{proc.stderr[-2000:]}")
+        u.coverage = parse_gcov_json(json.loads(proc.stdout), ROOT)
+
+    with concurrent.futures.ThreadPoolExecutor(max_workers=jobs) as pool:
+        list(pool.map(one, units))
+
+
 def configure_and_build(build, jobs):
     cfg = ["cmake", "-S", ROOT, "-B", build, "-DCMAKE_BUILD_TYPE=MutationTesting",
            # -O1 with assertions on: Eigen's index checks and libstdc++'s precondition checks
@@ -289,6 +353,11 @@ def main():
                         help="continue an interrupted run: carry over every result of this "
                              "earlier --report whose line is unchanged, survivors included, "
                              "and run the rest")
+    parser.add_argument("--ids", metavar="FILE",
+                        help="run only the mutants whose ids this file lists, one per line (a "
+                             "test checked against the bugs it was written for)")
+    parser.add_argument("--coverage", action="store_true",
+                        help="run each mutant only on the units that execute its line (gcov)")
     parser.add_argument("--list", action="store_true", help="list the mutants and stop")
     parser.add_argument("--equivalents", default=os.path.join(HERE, "equivalent.txt"))
     args = parser.parse_args()
@@ -309,6 +378,13 @@ def main():
         if m.path not in texts:
             with open(os.path.join(ROOT, m.path), encoding="utf-8") as f:
                 texts[m.path] = f.read()
+    if args.ids:
+        with open(args.ids, encoding="utf-8") as f:
+            wanted_ids = {line.split()[0] for line in f if line.strip() and not line.startswith("#")}
+        unknown_ids = wanted_ids - {m.ident for m in mutants}
+        if unknown_ids:
+            fail(f"--ids: no such mutant (its line changed?): {', '.join(sorted(unknown_ids))}")
+        mutants = [m for m in mutants if m.ident in wanted_ids]
     total = len(mutants)
     if args.sample is not None and args.sample < total:
         mutants = sorted(random.Random(args.seed).sample(mutants, args.sample),
@@ -375,6 +451,12 @@ def main():
             pch_by_flags[flags] = header if proc.returncode == 0 else None
         u.pch = pch_by_flags[flags]
 
+    coverage = None
+    if args.coverage:
+        log("coverage: each unit built with --coverage and run once ...")
+        measure_coverage(units, work, args.jobs)
+        coverage = {u.name: u.coverage for u in units}
+
     lock = threading.Lock()
     free_workers = list(range(args.jobs))
     for k in free_workers:
@@ -397,6 +479,14 @@ def main():
             f.write(m.apply(original))
         try:
             seeing = [u for u in units if m.path in u.headers]
+            skipped = 0
+            if coverage is not None:
+                first = original.count("\n", 0, m.start) + 1
+                lines = range(first, original.count("\n", 0, max(m.start, m.end - 1)) + 2)
+                covering = covering_units(coverage, m.path, lines)
+                if covering is not None:
+                    skipped = sum(1 for u in seeing if u.name not in covering)
+                    seeing = [u for u in seeing if u.name in covering]
             with lock:  # most kills of this header's mutants per second of compiling first
                 seeing.sort(key=lambda u: (-(u.kills_by_header.get(m.path, 0) + 0.1 * u.kills + 1) /
                                            (u.compile_seconds + u.baseline_seconds)))
@@ -430,8 +520,11 @@ def main():
                         u.kills_by_header[m.path] = u.kills_by_header.get(m.path, 0) + 1
                     break
             if not seeing:
-                result = {"status": "survived", "by": "no test unit includes this header",
-                          "units_run": 0}
+                why = "no test unit executes this line" if skipped else \
+                    "no test unit includes this header"
+                result = {"status": "survived", "by": why, "units_run": 0}
+            if coverage is not None:
+                result["units_skipped"] = skipped
             result["seconds"] = round(time.monotonic() - started, 2)
             if result["status"] == "survived" and m.ident in equivalents:
                 result["status"] = "equivalent"

@@ -168,5 +168,36 @@ class CarryOverTest(unittest.TestCase):
         self.assertIn(self.mutants[1].ident, gone)
 
 
+class CoverageTest(unittest.TestCase):
+    coverage = {"a": {"h.hpp": {10: 3, 11: 0, 12: 1}},
+                "b": {"h.hpp": {10: 0, 11: 0}, "g.hpp": {5: 2}},
+                "c": {}}
+
+    def test_a_mutant_runs_on_the_units_that_execute_one_of_its_lines(self):
+        self.assertEqual(mutate.covering_units(self.coverage, "h.hpp", [10]), {"a"})
+        self.assertEqual(mutate.covering_units(self.coverage, "h.hpp", [11, 12]), {"a"})
+        self.assertEqual(mutate.covering_units(self.coverage, "g.hpp", [5]), {"b"})
+
+    def test_a_line_executed_by_none_is_run_on_none(self):
+        self.assertEqual(mutate.covering_units(self.coverage, "h.hpp", [11]), set())
+
+    def test_a_line_no_unit_has_code_for_is_run_on_every_unit(self):
+        self.assertIsNone(mutate.covering_units(self.coverage, "h.hpp", [20]))
+        self.assertIsNone(mutate.covering_units(self.coverage, "other.hpp", [10]))
+
+    def test_gcov_documents_are_read_for_the_library_headers_alone(self):
+        root = "/repo"
+        document = {"current_working_directory": "/repo/build/tests", "files": [
+            {"file": "/repo/include/unicycle_control/x.hpp",
+             "lines": [{"line_number": 3, "count": 2}, {"line_number": 4, "count": 0}]},
+            {"file": "../../include/unicycle_control/detail/y.hpp",
+             "lines": [{"line_number": 7, "count": 1}, {"line_number": 7, "count": 5}]},
+            {"file": "/usr/include/c++/12/cmath", "lines": [{"line_number": 1, "count": 9}]},
+            {"file": "/repo/tests/test_x.cpp", "lines": [{"line_number": 1, "count": 9}]}]}
+        self.assertEqual(mutate.parse_gcov_json(document, root), {
+            "include/unicycle_control/x.hpp": {3: 2, 4: 0},
+            "include/unicycle_control/detail/y.hpp": {7: 6}})
+
+
 if __name__ == "__main__":
     unittest.main()
