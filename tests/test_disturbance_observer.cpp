@@ -323,8 +323,7 @@ TEST_CASE("the loop's observer runs at any positive bandwidth and at updates lat
   const PracticalDynamicControllerd c(p);
   const DynamicStated s0(1, 0.2, 0.1, 0, 0), s1(1, 0.2, 0.1, 0.01, -0.02),
       again(1, 0.2, 0.1, 0.03, 0.04), s2(0.99, 0.2, 0.1, 0.02, -0.01);
-  const auto by_hand = [&](const std::vector<std::pair<DynamicStated, Wrenchd>>& taken,
-                           double dt) {
+  const auto by_hand = [&](const std::vector<std::pair<DynamicStated, Wrenchd>>& taken, double dt) {
     DisturbanceEstimated e;
     for (const auto& [state, command] : taken) {
       e = c.observe(e, state, dt);
@@ -359,7 +358,7 @@ TEST_CASE("the loop's observer runs at any positive bandwidth and at updates lat
     ControlLoop<PracticalDynamicControllerd> loop(p);
     const auto first = loop.update(0, s0);
     loop.update(0.01, s1);
-    const auto repeated = loop.update(0.01, again);  // the same instant, measured again
+    const auto repeated = loop.update(0.01, again);              // the same instant, measured again
     CHECK(loop.disturbance().speed == Velocityd(s1[3], s1[4]));  // the first's speed kept
     CHECK(loop.disturbance().command == repeated.command);       // the command held from here
     loop.update(0.02, s2);

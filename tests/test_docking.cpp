@@ -203,6 +203,39 @@ TEST_CASE("the lead point waits at the freeze distance until the estimate is goo
     REQUIRE(loop.dock()[0] > 0);
     CHECK(loop.loop().goal()[0] == Approx(loop.dock()[0] - d.freeze_distance).margin(1e-15));
   }
+  SECTION("a robot that starts inside the freeze distance waits where it is") {
+    // Not confident yet, the lead point is held at min(its distance, freeze_distance): it never
+    // moves out to the freeze distance, whatever the time.
+    KinematicDocking loop(kinematic_params(), docking_loop_params(), d);
+    double t = 8;
+    loop.perceive(Posed(0, 0, 0), sigma, 0.01, t);
+    loop.update(t, Posed(-0.0625, 0, 0));
+    REQUIRE(loop.phase() == DockingPhase::kInsertion);
+    REQUIRE(loop.lead() == 0.0625);
+    for (int k = 0; k < 8; ++k) {
+      t += dt;
+      loop.update(t, Posed(-0.0625, 0, 0));
+      CHECK(loop.lead() == 0.0625);
+    }
+  }
+  SECTION("once held the goal keeps the estimate of the moment it was held") {
+    // With no wait the goal is held as soon as the robot is within the freeze distance; the lead
+    // point then still moves in, along the held estimate's axis, not the latest estimate's.
+    d.freeze_sigma_ratio = std::numeric_limits<double>::infinity();
+    KinematicDocking loop(kinematic_params(), docking_loop_params(), d);
+    loop.perceive(Posed(0, 0, 0), sigma, 0.01, 0);
+    loop.update(0, Posed(-0.0625, 0, 0));
+    REQUIRE(loop.phase() == DockingPhase::kInsertion);
+    REQUIRE(loop.perceive(Posed(0.002, 0.003, 0.01), sigma, 0.01, 0) == GoalUpdate::kUpdated);
+    REQUIRE(loop.dock()[1] > 0);  // the estimate moved off the held axis
+    double t = 0;
+    for (int k = 0; k < 8; ++k) {
+      t += dt;
+      loop.update(t, Posed(-0.0625, 0, 0));
+      CHECK(loop.lead() < 0.0625);                             // moving in
+      CHECK(loop.loop().goal() == Posed(-loop.lead(), 0, 0));  // on the held estimate's axis
+    }
+  }
   SECTION("with no ratio it does not wait") {
     d.freeze_sigma_ratio = std::numeric_limits<double>::infinity();
     KinematicDocking loop(kinematic_params(), docking_loop_params(), d);

@@ -5,9 +5,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <new>
 #include <functional>
 #include <limits>
+#include <new>
 #include <optional>
 #include <set>
 #include <sstream>
@@ -655,8 +655,7 @@ TEST_CASE("refusal text formats values as an ostream of precision 17 and cuts at
   CHECK(cut.size() == 255);
 }
 
-TEST_CASE("an empty refusal text is the empty string whatever its memory held",
-          "[validation]") {
+TEST_CASE("an empty refusal text is the empty string whatever its memory held", "[validation]") {
   alignas(detail::Text) unsigned char memory[sizeof(detail::Text)];
   std::memset(memory, 'x', sizeof memory);
   const detail::Text* text = new (memory) detail::Text();
