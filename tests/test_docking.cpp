@@ -8,6 +8,7 @@
 #include <random>
 #include <tuple>
 #include <type_traits>
+#include <vector>
 
 #include "docking_robots.hpp"
 #include "test_support.hpp"
@@ -17,6 +18,7 @@
 #include "unicycle_control/kinematic_model.hpp"
 #include "unicycle_control/practical_controller.hpp"
 #include "unicycle_control/practical_tuning.hpp"
+#include "unicycle_control/rk4.hpp"
 #include "unicycle_control/sampled_simulation.hpp"
 
 using namespace unicycle_control;
@@ -248,6 +250,113 @@ TEST_CASE("the lead point waits at the freeze distance until the estimate is goo
       CHECK(loop.lead() < previous);  // never held
       previous = loop.lead();
     }
+  }
+}
+
+TEST_CASE("a docking loop reset mid-run is a docking loop as constructed", "[docking]") {
+  // Truth: a loop constructed afresh. Stopped in the second leg (the lead point waiting, the goal
+  // held) and reset, it forgets the dock, the lead point and its loop's latch, and then docks
+  // with the same commands, bit for bit, as one that never ran.
+  DockingParamsd d;
+  d.freeze_sigma_ratio = 0.1;  // a wait at the freeze distance
+  d.max_freeze_wait = 0.5;
+  const KinematicModeld model;
+  const auto run = [&](KinematicDocking& loop, double t0, int updates) {
+    std::vector<Velocityd> commands;
+    Posed robot(-0.4, 0.002, 0.01);
+    for (int k = 0; k < updates; ++k) {
+      const double t = t0 + 0.02 * k;
+      if (k % 5 == 0) loop.perceive(Posed(0.001 * (k % 3), 0, 0), 0.003, 0.01, t);
+      const auto out = loop.update(t, robot);
+      commands.push_back(out.command);
+      const auto f = [&](double, const Posed& x) { return model.derivative(x, out.command); };
+      robot = rk4_step(f, t, robot, 0.02);
+    }
+    return commands;
+  };
+  KinematicDocking used(kinematic_params(), docking_loop_params(), d);
+  int updates = 1;  // until the lead point waits at the freeze distance, and a few more
+  for (; updates < 1000; ++updates) {
+    KinematicDocking probe(kinematic_params(), docking_loop_params(), d);
+    run(probe, 0, updates);
+    if (probe.lead() > 0 && probe.lead() <= d.freeze_distance) break;
+  }
+  run(used, 0, updates + 5);
+  REQUIRE(used.phase() == DockingPhase::kInsertion);
+  REQUIRE(used.lead() == d.freeze_distance);
+  used.reset();
+  CHECK(used.phase() == DockingPhase::kWaiting);
+  CHECK_FALSE(used.has_dock());
+  CHECK(used.lead() == 0);
+  CHECK_FALSE(used.loop().goal_reached());
+  CHECK(used.update(6, Posed(-0.4, 0.002, 0.01)).command.isZero());
+  KinematicDocking fresh(kinematic_params(), docking_loop_params(), d);
+  CHECK(run(used, 10, 800) == run(fresh, 10, 800));
+  CHECK(fresh.docked());
+}
+
+TEST_CASE("a dock that jumps mid-run restarts the docking as a loop that first saw it there",
+          "[docking]") {
+  // Truth: a loop constructed afresh, given the jumped dock as its first measurement at the
+  // robot's pose then. The jump comes after the wait at the freeze distance ran out (0.5 s) and
+  // the goal was held: nothing of that leg (the hold, the confidence, the time waited) may
+  // carry over, or the second approach would not wait, or would keep the old dock's goal.
+  DockingParamsd d;
+  d.freeze_sigma_ratio = 0.01;  // never met: the wait ends at max_freeze_wait
+  d.max_freeze_wait = 0.5;
+  const KinematicModeld model;
+  const auto run = [&](KinematicDocking& loop, double t0, int updates, Posed& robot,
+                       const Posed& dock) {
+    std::vector<Velocityd> commands;
+    for (int k = 0; k < updates; ++k) {
+      const double t = t0 + 0.02 * k;
+      if (k % 5 == 0) loop.perceive(dock + Posed(0.001 * (k % 3), 0, 0), 0.003, 0.01, t);
+      const auto out = loop.update(t, robot);
+      commands.push_back(out.command);
+      const auto f = [&](double, const Posed& x) { return model.derivative(x, out.command); };
+      robot = rk4_step(f, t, robot, 0.02);
+    }
+    return commands;
+  };
+  const Posed first(0, 0, 0), second(0.4, 0.3, 0.2);
+  ControlLoopParamsd lp = docking_loop_params();
+  lp.goal_jump_distance = 0.2;  // the jump restarts the manoeuvre, in the last stretch too
+  KinematicDocking used(kinematic_params(), lp, d);
+  Posed robot(-0.4, 0.002, 0.01);
+  int k = 0;
+  for (; k < 2000 && !(used.lead() > 0 && used.lead() < d.freeze_distance); ++k) {
+    run(used, 0.02 * k, 1, robot, first);
+  }
+  run(used, 0.02 * k, 10, robot, first);  // on, with the goal held
+  REQUIRE(used.phase() == DockingPhase::kInsertion);
+  REQUIRE(used.lead() < d.freeze_distance);
+  const double t = 0.02 * (k + 10);
+  REQUIRE(used.perceive(second, 0.003, 0.01, t) == GoalUpdate::kRestarted);
+  KinematicDocking fresh(kinematic_params(), lp, d);
+  REQUIRE(fresh.perceive(second, 0.003, 0.01, t) == GoalUpdate::kRestarted);
+  Posed robot_fresh = robot;
+  const auto after_jump = run(used, t, 1500, robot, second);
+  CHECK(after_jump == run(fresh, t, 1500, robot_fresh, second));
+  CHECK(fresh.docked());
+}
+
+TEST_CASE("a robot waiting with the lead point keeps its goal latch", "[docking]") {
+  // The lead point waits at the freeze distance with the robot at it: the loop is started again
+  // only once the lead point moves on, so its latch (kept until a restart) holds while the robot
+  // is measured off the point, as ControlLoop's does.
+  DockingParamsd d;
+  d.freeze_distance = 0.125;
+  d.freeze_sigma_ratio = 0.01;
+  d.max_freeze_wait = 100;
+  KinematicDocking loop(kinematic_params(), docking_loop_params(), d);
+  loop.perceive(Posed(0, 0, 0), 0.004, 0.01, 0);
+  loop.update(0, Posed(-0.125, 0, 0));
+  REQUIRE(loop.phase() == DockingPhase::kInsertion);
+  REQUIRE(loop.loop().goal_reached());
+  for (int k = 1; k < 10; ++k) {
+    loop.update(0.02 * k, Posed(-0.125, 0.003, 0.02));  // 3 mm and 0.02 rad off
+    REQUIRE(loop.lead() == 0.125);
+    CHECK(loop.loop().goal_reached());
   }
 }
 

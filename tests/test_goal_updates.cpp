@@ -227,6 +227,12 @@ TEST_CASE("a goal update that moves exactly a jump bound is taken without a rest
   ControlLoop<KinematicControllerd> loop({}, params);
   loop.set_goal(Posed(0, 0, 0));
   loop.update(0, Posed(1, 0.2, 0.1));
+  CHECK_FALSE(loop.is_jump(Posed(0.5, 0, 0)));
+  CHECK_FALSE(loop.is_jump(Posed(0, 0, -0.25)));
+  CHECK(loop.is_jump(Posed(0.5000001, 0, 0)));
+  CHECK(loop.is_jump(Posed(0, 0, 0.2500001)));
+  CHECK(loop.is_jump(Posed(0, 0, 2 * kPi + 0.26)));  // wrapped: 0.26
+  CHECK_FALSE(loop.is_jump(Posed(0, 0, 2 * kPi + 0.24)));
   CHECK(loop.update_goal(Posed(0.5, 0, 0)) == GoalUpdate::kUpdated);
   CHECK(loop.update_goal(Posed(0.5, 0, 0.25)) == GoalUpdate::kUpdated);
   CHECK(loop.update_goal(Posed(0.5, -0.5, 0.25)) == GoalUpdate::kUpdated);

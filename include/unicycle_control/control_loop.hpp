@@ -158,14 +158,10 @@ class ControlLoop {
   /// equal to the current goal changes nothing. The goal latch's settle window and the safety
   /// guard's start keep what they saw relative to the earlier estimates.
   GoalUpdate update_goal(const Pose<Scalar>& goal) noexcept {
-    using std::abs;
-    using std::hypot;
     if (!all_finite(goal)) return GoalUpdate::kRejected;
-    const Pose<Scalar>& old = goal_.goal();
-    const Scalar moved = hypot(Scalar(goal[state_index::kX] - old[state_index::kX]),
-                               Scalar(goal[state_index::kY] - old[state_index::kY]));
-    const Scalar turned = wrap_angle(Scalar(goal[state_index::kTheta] - old[state_index::kTheta]));
-    if (moved > params_.goal_jump_distance || abs(turned) > params_.goal_jump_heading) {
+    const Scalar turned =
+        wrap_angle(Scalar(goal[state_index::kTheta] - goal_.goal()[state_index::kTheta]));
+    if (is_jump(goal)) {
       goal_ = GoalFrame<Scalar>(goal);
       reset();
       return GoalUpdate::kRestarted;
@@ -173,6 +169,19 @@ class ControlLoop {
     goal_ = GoalFrame<Scalar>(goal);
     heading_.shift(-turned);  // before the first update: overwritten by its start()
     return GoalUpdate::kUpdated;
+  }
+
+  /// @brief Whether update_goal(@p goal) would restart the manoeuvre: @p goal's position more
+  /// than goal_jump_distance from the goal's, or its heading more than goal_jump_heading (the
+  /// change wrapped into (−π, π]).
+  bool is_jump(const Pose<Scalar>& goal) const noexcept {
+    using std::abs;
+    using std::hypot;
+    const Pose<Scalar>& now = goal_.goal();
+    const Scalar moved = hypot(Scalar(goal[state_index::kX] - now[state_index::kX]),
+                               Scalar(goal[state_index::kY] - now[state_index::kY]));
+    const Scalar turned = wrap_angle(Scalar(goal[state_index::kTheta] - now[state_index::kTheta]));
+    return moved > params_.goal_jump_distance || abs(turned) > params_.goal_jump_heading;
   }
 
   /// @brief update_goal() for an estimate made at time @p stamp [s] (its measurement's time,

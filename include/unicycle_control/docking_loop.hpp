@@ -109,7 +109,7 @@ enum class DockingPhase {
 /// (LoopStatus::kRunning, DockingPhase::kWaiting). A measurement the filter takes as the dock
 /// having moved (StaticPoseFilterParams::restart_sigmas) restarts the estimate from it; the
 /// loop restarts too where that moves its goal beyond ControlLoopParams::goal_jump_distance or
-/// goal_jump_heading, and then judges again which leg it is on.
+/// goal_jump_heading, in the last stretch too, and then judges again which leg it is on.
 template <typename Controller>
 class DockingLoop {
  public:
@@ -146,7 +146,13 @@ class DockingLoop {
       restart();
       return GoalUpdate::kRestarted;
     }
-    if (frozen_) return GoalUpdate::kUpdated;  // taken by the filter, not by the goal
+    if (frozen_) {
+      // Taken by the filter, not by the goal, unless the dock moved beyond the loop's jump
+      // bounds: the hold is against the estimate's noise, not against a dock that moved.
+      if (!loop_.is_jump(leg_goal(filter_.estimate()))) return GoalUpdate::kUpdated;
+      restart();
+      return GoalUpdate::kRestarted;
+    }
     const GoalUpdate update = loop_.update_goal(leg_goal(), stamp);
     if (update == GoalUpdate::kRestarted) restart();
     return update;
@@ -225,10 +231,8 @@ class DockingLoop {
     filter_.reset();
     loop_.reset();
     phase_ = DockingPhase::kWaiting;
-    frozen_ = false;
-    lead_ = Scalar(0);
-    confident_ = false;
-    waited_ = Scalar(0);
+    lead_ = Scalar(0);  // lead() is 0 off the second leg; the rest is restart()'s, at the next
+                        // measurement (the first again), before anything reads it
   }
 
   /// @brief The leg the loop is on.
@@ -265,10 +269,11 @@ class DockingLoop {
   }
   // The approach pose approach_distance in front of the docked pose of the estimate, or the
   // lead point lead_ in front of it (the estimate held once frozen).
-  Pose<Scalar> leg_goal() const noexcept {
+  Pose<Scalar> leg_goal() const noexcept { return leg_goal(frozen_ ? held_ : filter_.estimate()); }
+  // The same for the dock at @p dock.
+  Pose<Scalar> leg_goal(const Pose<Scalar>& dock) const noexcept {
     using std::cos;
     using std::sin;
-    const Pose<Scalar>& dock = frozen_ ? held_ : filter_.estimate();
     Pose<Scalar> goal = docked_pose(dock, docking_.direction);
     const Scalar ahead = phase_ == DockingPhase::kApproach ? approach_ : lead_;
     const Scalar psi = dock[state_index::kTheta];
