@@ -215,6 +215,15 @@ void bind_controllers(py::module_& m) {
           "moved beyond ControlLoopParams.goal_jump_distance / goal_jump_heading); with a stamp "
           "[s], one older than the last stamped estimate is ignored. Returns a GoalUpdate.")
       .def(
+          "is_jump",
+          [](const AnyLoop& l, const py::object& goal) {
+            const Posed pose = vector_arg<3>(goal, "goal");
+            return std::visit([&](const auto& any) { return any.is_jump(pose); }, l.loop);
+          },
+          py::arg("goal"),
+          "Whether update_goal(goal) would restart the manoeuvre: beyond "
+          "ControlLoopParams.goal_jump_distance or goal_jump_heading.")
+      .def(
           "reset", [](AnyLoop& l) { std::visit([](auto& any) { any.reset(); }, l.loop); },
           "Forgets the run (law, switch log, goal reached, safety stop); keeps the goal.")
       .def(

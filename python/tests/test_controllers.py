@@ -178,6 +178,8 @@ def test_update_goal_keeps_the_run_and_reports_jumps_and_stale_estimates() -> No
     p.goal_jump_distance = 0.05
     jumpy = uc.ControlLoop(uc.KinematicControllerParams(), p)
     jumpy.set_goal((0.0, 0.0, 0.0))
+    assert not jumpy.is_jump((0.04, 0.0, 0.0)) and not jumpy.is_jump((0.0, 0.05, 0.0))
+    assert jumpy.is_jump((0.0, 0.0501, 0.0))
     assert jumpy.update_goal((0.04, 0.0, 0.0)) == uc.GoalUpdate.UPDATED
     assert jumpy.update_goal((0.1, 0.0, 0.0)) == uc.GoalUpdate.RESTARTED
     assert jumpy.goal.tolist() == [0.1, 0.0, 0.0]
