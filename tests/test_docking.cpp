@@ -284,7 +284,10 @@ TEST_CASE("a docking loop reset mid-run is a docking loop as constructed", "[doc
   run(used, 0, updates + 5);
   REQUIRE(used.phase() == DockingPhase::kInsertion);
   REQUIRE(used.lead() == d.freeze_distance);
+  REQUIRE_FALSE(used.loop().command().isZero());  // still closing on the lead point
   used.reset();
+  CHECK(used.loop().command().isZero());  // the loop reset too
+  CHECK(used.loop().status() == LoopStatus::kRunning);
   CHECK(used.phase() == DockingPhase::kWaiting);
   CHECK_FALSE(used.has_dock());
   CHECK(used.lead() == 0);
@@ -323,14 +326,15 @@ TEST_CASE("a dock that jumps mid-run restarts the docking as a loop that first s
   lp.goal_jump_distance = 0.2;  // the jump restarts the manoeuvre, in the last stretch too
   KinematicDocking used(kinematic_params(), lp, d);
   Posed robot(-0.4, 0.002, 0.01);
-  int k = 0;
-  for (; k < 2000 && !(used.lead() > 0 && used.lead() < d.freeze_distance); ++k) {
+  int k = 0;  // on until the wait is over and the robot within the freeze distance: held
+  for (; k < 2000 && !(used.lead() < d.freeze_distance && robot[0] > -0.09); ++k) {
     run(used, 0.02 * k, 1, robot, first);
   }
-  run(used, 0.02 * k, 10, robot, first);  // on, with the goal held
   REQUIRE(used.phase() == DockingPhase::kInsertion);
-  REQUIRE(used.lead() < d.freeze_distance);
-  const double t = 0.02 * (k + 10);
+  const double t = 0.02 * k;
+  const Posed held = used.loop().goal();
+  REQUIRE(used.perceive(first + Posed(0.003, 0.003, 0.01), 0.003, 0.01, t) == GoalUpdate::kUpdated);
+  REQUIRE(used.loop().goal() == held);  // held against a move within the jump bounds
   REQUIRE(used.perceive(second, 0.003, 0.01, t) == GoalUpdate::kRestarted);
   KinematicDocking fresh(kinematic_params(), lp, d);
   REQUIRE(fresh.perceive(second, 0.003, 0.01, t) == GoalUpdate::kRestarted);
@@ -402,6 +406,22 @@ TEST_CASE("docking stays on the first leg off the axis or past the dock", "[dock
   CHECK(loop.phase() == DockingPhase::kApproach);
   loop.update(0.04, Posed(0.001, 0, 0));  // past the dock's face
   CHECK(loop.phase() == DockingPhase::kApproach);
+}
+
+TEST_CASE("the axis includes its bounds exactly", "[docking]") {
+  // "Within axis_lateral and axis_heading, in front of the dock": at 5 mm, at 1 degree and at the
+  // dock's face itself the robot is on the axis (the dock at the origin, heading 0, so that its
+  // frame is exact).
+  const DockingParamsd d;
+  for (const Posed& start :
+       {Posed(-1, d.axis_lateral, 0), Posed(-1, -d.axis_lateral, 0), Posed(-1, 0, d.axis_heading),
+        Posed(-1, 0, -d.axis_heading), Posed(0, 0, 0)}) {
+    KinematicDocking loop(kinematic_params(), docking_loop_params());
+    loop.perceive(Posed(0, 0, 0), 0.01, 0.01, 0);
+    loop.update(0, start);
+    INFO("start " << start.transpose());
+    CHECK(loop.phase() == DockingPhase::kInsertion);
+  }
 }
 
 TEST_CASE("docking takes goal updates until the last stretch then holds the goal", "[docking]") {
