@@ -263,8 +263,7 @@ class DockingLoop {
     approach_ = docking_.approach_distance;
     frozen_ = false;
     lead_ = Scalar(0);
-    confident_ = false;
-    waited_ = Scalar(0);
+    waited_ = Scalar(0);  // confident_ is set where the second leg starts, before it is read
     loop_.set_goal(leg_goal());
   }
   // The approach pose approach_distance in front of the docked pose of the estimate, or the
