@@ -60,6 +60,7 @@ TEST_CASE("docking waits for the dock then goes to the approach pose on its axis
     d.approach_distance = 0.6;
     KinematicDocking loop(kinematic_params(), docking_loop_params(), d);
     CHECK(loop.phase() == DockingPhase::kWaiting);
+    CHECK(loop.lead() == 0);  // off the second leg
     const auto idle = loop.update(0, Posed(-1, 0.2, 0.1));
     CHECK(idle.command.isZero());
     CHECK_FALSE(loop.has_dock());
