@@ -200,13 +200,15 @@ TEST_CASE("identify dynamics in float") {
 TEST_CASE("identify dynamics refuses a record it cannot fit and names the field") {
   const ExcitationRecordd good = record(Plant{}, {});
   {
-    ExcitationRecordd r = good;
-    r.time.resize(2);
-    r.force.resize(2);
-    r.torque.resize(2);
-    r.speed.resize(2);
-    r.turn_rate.resize(2);
+    ExcitationRecordd r = good;  // 2 intervals cannot determine 3 parameters
+    r.time.conservativeResize(3);
+    r.force.conservativeResize(3);
+    r.torque.conservativeResize(3);
+    r.speed.conservativeResize(3);
+    r.turn_rate.conservativeResize(3);
     CHECK(field_of(r) == "ExcitationRecord::time");
+    CHECK_THROWS_WITH(identify_dynamics(r), Catch::Contains("(3 samples)") &&
+                                                Catch::Contains("needs at least 4 samples"));
   }
   {
     ExcitationRecordd r = good;
@@ -241,6 +243,47 @@ TEST_CASE("identify dynamics refuses a record it cannot fit and names the field"
     CHECK(field_of(r) == "ExcitationRecord::torque");
   }
   CHECK(field_of(good) == "(accepted)");
+}
+
+TEST_CASE("identify dynamics fits the fewest samples there can be, every interval counted") {
+  // Four samples, three intervals, each channel's speeds made to satisfy the fitted model
+  // Δv = a F Δt − b v̄ Δt − e sgn(v̄) Δt exactly (v̄ the interval's mean speed): three equations
+  // in a, b, e, so m = 1 / a, d = b / a, c = e / a come back to rounding, and only if every
+  // interval is used.
+  const double m = 7.5, d = 0.9, c = 1.25, inertia = 0.6, d_w = 0.35, c_w = 0.2;
+  ExcitationRecordd r;
+  r.time = Eigen::Vector4d(0, 0.1, 0.25, 0.3);
+  r.force = Eigen::Vector4d(12, 3, 8, 0);  // moving forwards and turning left throughout
+  r.torque = Eigen::Vector4d(2, 0.5, 3, 0);
+  r.speed.resize(4);
+  r.turn_rate.resize(4);
+  r.speed[0] = 0.5;
+  r.turn_rate[0] = 0.8;
+  const auto next = [](double x, double u, double mass, double drag, double coulomb, double dt,
+                       double sign) {
+    // x' (1 + b dt / 2) = x (1 − b dt / 2) + (u − coulomb sgn) dt / mass, b = drag / mass
+    const double b = drag / mass;
+    return (x * (1 - b * dt / 2) + (u - coulomb * sign) * dt / mass) / (1 + b * dt / 2);
+  };
+  for (int k = 0; k < 3; ++k) {
+    const double dt = r.time[k + 1] - r.time[k];
+    // the sign of the mean speed, checked below to be the one assumed
+    const double v = next(r.speed[k], r.force[k], m, d, c, dt, 1.0);
+    const double sv = r.speed[k] + v > 0 ? 1.0 : -1.0;
+    r.speed[k + 1] = next(r.speed[k], r.force[k], m, d, c, dt, sv);
+    REQUIRE((r.speed[k] + r.speed[k + 1] > 0 ? 1.0 : -1.0) == sv);
+    const double w = next(r.turn_rate[k], r.torque[k], inertia, d_w, c_w, dt, 1.0);
+    const double sw = r.turn_rate[k] + w > 0 ? 1.0 : -1.0;
+    r.turn_rate[k + 1] = next(r.turn_rate[k], r.torque[k], inertia, d_w, c_w, dt, sw);
+    REQUIRE((r.turn_rate[k] + r.turn_rate[k + 1] > 0 ? 1.0 : -1.0) == sw);
+  }
+  const DynamicsFitd fit = identify_dynamics(r);
+  CHECK(fit.linear.inertia == Approx(m).epsilon(1e-9));
+  CHECK(fit.linear.drag == Approx(d).epsilon(1e-9));
+  CHECK(fit.linear.coulomb == Approx(c).epsilon(1e-9));
+  CHECK(fit.angular.inertia == Approx(inertia).epsilon(1e-9));
+  CHECK(fit.angular.drag == Approx(d_w).epsilon(1e-9));
+  CHECK(fit.angular.coulomb == Approx(c_w).epsilon(1e-9));
 }
 
 TEST_CASE("identify dynamics says a channel that never moves is not excited") {

@@ -28,8 +28,8 @@
 namespace unicycle_control {
 
 /// @brief A recorded excitation: at each sample time, the command applied from then until the
-/// next sample and the measured body-frame speeds. All five of the same length (at least 3),
-/// the times strictly increasing.
+/// next sample and the measured body-frame speeds. All five of the same length (at least 4: three
+/// intervals for each channel's three parameters), the times strictly increasing.
 template <typename Scalar>
 struct ExcitationRecord {
   using Vector = Eigen::Matrix<Scalar, Eigen::Dynamic, 1>;  ///< one value per sample
@@ -43,10 +43,10 @@ struct ExcitationRecord {
   /// value, or (time) not strictly increasing.
   void validate() const {
     const Eigen::Index n = time.size();
-    if (n < 3) {
+    if (n < 4) {
       detail::reject("ExcitationRecord::time",
                      detail::Text("(").value(n).append(" samples)").c_str(),
-                     "needs at least 3 samples");
+                     "needs at least 4 samples: 3 intervals for the 3 parameters of a channel");
     }
     const auto check = [n](const char* field, const Vector& values) {
       if (values.size() != n) {
