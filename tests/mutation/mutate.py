@@ -18,10 +18,11 @@ and for each one rebuilds and runs the tests that can see it:
   linked with the objects of the baseline build that do not see it;
 - units run in order of how many mutants they have killed so far, and a mutant killed by one
   unit (failed test, crash, or ten times the unit's baseline time) is not run on the others;
-- with --coverage, each unit is first built with gcov and run once, and a mutant of a line that
-  some unit executes is run only on the units that execute it (a unit that never runs the line
-  cannot tell the mutant apart; skipping it can only turn a kill into a survivor, never the
-  reverse). Lines no unit has code for (declarations, constants) are run on every unit.
+- with --coverage, each unit is first built with gcov (at -O0, where every line with code keeps
+  its entry) and run once, and a mutant of a line that some unit executes is run only on the
+  units that execute it (a unit that never runs the line cannot tell the mutant apart; skipping
+  it can only turn a kill into a survivor, never the reverse). Lines no unit has code for
+  (declarations, constants) are run on every unit.
 
 A survivor judged equivalent to the original program is listed in equivalent.txt beside this
 file with the reason; the score is killed / (mutants - equivalent - not compiling).
@@ -301,7 +302,11 @@ def measure_coverage(units, work, jobs):
         safe = re.sub(r"\W", "_", u.name)
         obj = os.path.join(cov_dir, safe + ".o")
         binary = os.path.join(cov_dir, safe)
-        steps = [(u.compile_cmd(INCLUDE, obj) + ["--coverage"], u.compile_dir),
+        # -O0: optimised code merges and drops lines from the line table (at -O1 a unit running
+        # the third RK4 stage had no entry for its line), and a unit with no entry for a line
+        # is taken not to run it.
+        compile_cmd = [a for a in u.compile_cmd(INCLUDE, obj) if not re.fullmatch(r"-O\w*", a)]
+        steps = [(compile_cmd + ["-O0", "--coverage"], u.compile_dir),
                  (u.link_cmd(obj, binary) + ["--coverage"], u.cwd)]
         for cmd, cwd in steps:
             proc = subprocess.run(cmd, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
