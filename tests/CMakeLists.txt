@@ -91,6 +91,16 @@ target_link_libraries(unicycle_control_fast_math_tests PRIVATE
 target_compile_options(unicycle_control_fast_math_tests PRIVATE -ffast-math)
 catch_discover_tests(unicycle_control_fast_math_tests EXTRA_ARGS --warn NoTests)
 
+# The refusal handler of a build without exceptions, in Catch2 (UNICYCLE_CONTROL_NO_EXCEPTIONS=1
+# with the compiler's exceptions on, so that a test handler can throw): its own binary, as the
+# macro changes inline functions every unit would otherwise share.
+add_executable(unicycle_control_refusal_handler_tests test_refusal_handler.cpp)
+target_link_libraries(unicycle_control_refusal_handler_tests PRIVATE
+  unicycle_control::unicycle_control unicycle_control_catch_main unicycle_control_dev_options)
+target_compile_definitions(unicycle_control_refusal_handler_tests PRIVATE
+  UNICYCLE_CONTROL_NO_EXCEPTIONS=1)
+catch_discover_tests(unicycle_control_refusal_handler_tests EXTRA_ARGS --warn NoTests)
+
 # Reads the floating-point exception flags: nothing else may run in its process.
 # Clang, without FENV_ACCESS, may evaluate both sides of a branch and raise flags the program
 # never would (it did, on the practical laws in float at -O2); maytrap forbids that, as GCC's
