@@ -106,12 +106,16 @@ def covering_units(coverage, path, lines):
 
     A unit sees the mutant when it executed one of its lines (count > 0). Where no unit has
     data for any of them (no code: a declaration, a constant, a line the compiler folded away),
-    coverage cannot tell, and every unit is run."""
+    coverage cannot tell, and every unit is run. Where units have code for them but none ran it,
+    those units are run: code run only in a child process that aborts (a death test) leaves no
+    count behind."""
     executable = any(line in cov.get(path, {}) for cov in coverage.values() for line in lines)
     if not executable:
         return None
-    return {name for name, cov in coverage.items()
-            if any(cov.get(path, {}).get(line, 0) > 0 for line in lines)}
+    ran = {name for name, cov in coverage.items()
+           if any(cov.get(path, {}).get(line, 0) > 0 for line in lines)}
+    return ran or {name for name, cov in coverage.items()
+                   if any(line in cov.get(path, {}) for line in lines)}
 
 
 def parse_gcov_json(document, root):

@@ -178,8 +178,9 @@ class CoverageTest(unittest.TestCase):
         self.assertEqual(mutate.covering_units(self.coverage, "h.hpp", [11, 12]), {"a"})
         self.assertEqual(mutate.covering_units(self.coverage, "g.hpp", [5]), {"b"})
 
-    def test_a_line_executed_by_none_is_run_on_none(self):
-        self.assertEqual(mutate.covering_units(self.coverage, "h.hpp", [11]), set())
+    def test_a_line_executed_by_none_is_run_on_the_units_with_code_for_it(self):
+        # run in none of them, or in a child process that aborted before writing its counts
+        self.assertEqual(mutate.covering_units(self.coverage, "h.hpp", [11]), {"a", "b"})
 
     def test_a_line_no_unit_has_code_for_is_run_on_every_unit(self):
         self.assertIsNone(mutate.covering_units(self.coverage, "h.hpp", [20]))
