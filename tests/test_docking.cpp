@@ -262,27 +262,29 @@ TEST_CASE("a docking loop reset mid-run is a docking loop as constructed", "[doc
   d.freeze_sigma_ratio = 0.1;  // a wait at the freeze distance
   d.max_freeze_wait = 0.5;
   const KinematicModeld model;
+  // One control period from update k of a run that began at t0: perception every fifth.
+  const auto step = [&](KinematicDocking& loop, double t0, int k, Posed& robot) {
+    const double t = t0 + 0.02 * k;
+    if (k % 5 == 0) loop.perceive(Posed(0.001 * (k % 3), 0, 0), 0.003, 0.01, t);
+    const auto out = loop.update(t, robot);
+    const auto f = [&](double, const Posed& x) { return model.derivative(x, out.command); };
+    robot = rk4_step(f, t, robot, 0.02);
+    return out.command;
+  };
+  const Posed start(-0.4, 0.002, 0.01);
   const auto run = [&](KinematicDocking& loop, double t0, int updates) {
     std::vector<Velocityd> commands;
-    Posed robot(-0.4, 0.002, 0.01);
-    for (int k = 0; k < updates; ++k) {
-      const double t = t0 + 0.02 * k;
-      if (k % 5 == 0) loop.perceive(Posed(0.001 * (k % 3), 0, 0), 0.003, 0.01, t);
-      const auto out = loop.update(t, robot);
-      commands.push_back(out.command);
-      const auto f = [&](double, const Posed& x) { return model.derivative(x, out.command); };
-      robot = rk4_step(f, t, robot, 0.02);
-    }
+    Posed robot = start;
+    for (int k = 0; k < updates; ++k) commands.push_back(step(loop, t0, k, robot));
     return commands;
   };
   KinematicDocking used(kinematic_params(), docking_loop_params(), d);
-  int updates = 1;  // until the lead point waits at the freeze distance, and a few more
-  for (; updates < 1000; ++updates) {
-    KinematicDocking probe(kinematic_params(), docking_loop_params(), d);
-    run(probe, 0, updates);
-    if (probe.lead() > 0 && probe.lead() <= d.freeze_distance) break;
+  Posed robot = start;
+  int k = 0;  // until the lead point waits at the freeze distance, and a few more
+  for (; k < 1000 && !(used.lead() > 0 && used.lead() <= d.freeze_distance); ++k) {
+    step(used, 0, k, robot);
   }
-  run(used, 0, updates + 5);
+  for (const int last = k + 5; k < last; ++k) step(used, 0, k, robot);
   REQUIRE(used.phase() == DockingPhase::kInsertion);
   REQUIRE(used.lead() == d.freeze_distance);
   REQUIRE_FALSE(used.loop().command().isZero());  // still closing on the lead point
@@ -293,7 +295,7 @@ TEST_CASE("a docking loop reset mid-run is a docking loop as constructed", "[doc
   CHECK_FALSE(used.has_dock());
   CHECK(used.lead() == 0);
   CHECK_FALSE(used.loop().goal_reached());
-  CHECK(used.update(6, Posed(-0.4, 0.002, 0.01)).command.isZero());
+  CHECK(used.update(6, start).command.isZero());
   KinematicDocking fresh(kinematic_params(), docking_loop_params(), d);
   CHECK(run(used, 10, 800) == run(fresh, 10, 800));
   CHECK(fresh.docked());

@@ -27,6 +27,36 @@ using test_support::kPi;
 
 }  // namespace
 
+TEST_CASE("goal tolerance bounds sideways in the goal frame with every bound inclusive",
+          "[parts]") {
+  // Binary-exact values, so each bound is met with equality and the documented <= is checked.
+  GoalToleranced tol;
+  tol.position = 0.5;
+  tol.lateral = 0.125;
+  tol.heading = 0.25;
+  tol.speed = 0.0625;
+  tol.turn_rate = 0.03125;
+  // Along the goal's heading the position bound alone applies; sideways the lateral one too.
+  CHECK(tol.contains(Posed(0.375, 0.125, 0)));     // |y| = lateral, |x| well above it
+  CHECK(tol.contains(Posed(-0.375, -0.125, 0)));
+  CHECK_FALSE(tol.contains(Posed(0.375, 0.1875, 0)));  // inside the position bound, not sideways
+  CHECK_FALSE(tol.contains(Posed(0.0625, -0.1875, 0)));
+  CHECK(tol.contains(Posed(0.5, 0, 0)));           // the position bound, met exactly
+  CHECK_FALSE(tol.contains(Posed(0.5, 0.0078125, 0)));
+  CHECK(tol.contains(Posed(0, 0, -0.25)));         // the heading bound, met exactly
+  CHECK_FALSE(tol.contains(Posed(0, 0, 0.2578125)));
+  CHECK(tol.contains(Posed(0, 0, 2 * kPi - 0.125)));  // wrapped first: -0.125 rad
+  DynamicStated at;
+  at << 0.375, 0.125, 0.25, -0.0625, 0.03125;  // every bound met exactly
+  CHECK(tol.contains(at));
+  DynamicStated fast = at;
+  fast[3] = 0.0703125;
+  CHECK_FALSE(tol.contains(fast));
+  DynamicStated turning = at;
+  turning[4] = -0.03515625;
+  CHECK_FALSE(tol.contains(turning));
+}
+
 TEST_CASE("goal latch with one update is the latest measurement within tolerance", "[parts]") {
   GoalLatch<Posed> latch;  // 1 cm, 1 degree, 1 update
   CHECK_FALSE(latch.update(Posed(0.011, 0, 0)));
@@ -40,6 +70,9 @@ TEST_CASE("goal latch with one update is the latest measurement within tolerance
   latch.reset();
   CHECK_FALSE(latch.latched());
   CHECK_FALSE(latch.update(Posed(5, 5, 1)));
+  // The default window is the latest update alone: at the goal after a far one latches, where
+  // a window of two would see their mean 2.5 m out.
+  CHECK(latch.update(Posed(0, 0, 0)));
 }
 
 TEST_CASE("goal latch needs the latest and the window mean within", "[parts]") {

@@ -25,6 +25,24 @@ void throw_refused(const char* field, const char* value, const char* requirement
   throw Refused{field, value, requirement};
 }
 
+// A handler that breaks its contract (it must not return).
+void return_anyway(const char* /*field*/, const char* /*value*/, const char* /*requirement*/) {}
+
+// The way a child forked to run @p body ended: its wait status.
+template <typename Body>
+int status_of_child(Body body) {
+  const pid_t child = fork();
+  REQUIRE(child >= 0);
+  if (child == 0) {  // never returns to Catch2: _exit(0) says body came back
+    std::signal(SIGABRT, SIG_DFL);  // not Catch2's handler, which would report a failure too
+    body();
+    _exit(0);
+  }
+  int status = 0;
+  REQUIRE(waitpid(child, &status, 0) == child);
+  return status;
+}
+
 KinematicControllerParamsd negative_k1() {
   KinematicControllerParamsd p;
   p.invariant.k1 = -1.5;
@@ -54,15 +72,12 @@ TEST_CASE("without exceptions the default handler prints the message and aborts"
           "[no-exceptions]") {
   int pipe_fds[2];
   REQUIRE(pipe(pipe_fds) == 0);
-  const pid_t child = fork();
-  REQUIRE(child >= 0);
-  if (child == 0) {  // never returns to Catch2: the refusal aborts, or _exit(0) says it did not
+  const int status = status_of_child([&pipe_fds] {
     dup2(pipe_fds[1], STDERR_FILENO);
     close(pipe_fds[0]);
     set_invalid_parameter_handler(nullptr);
     const KinematicControllerd controller(negative_k1());
-    _exit(0);
-  }
+  });
   close(pipe_fds[1]);
   std::string written;
   char buffer[256];
@@ -71,11 +86,20 @@ TEST_CASE("without exceptions the default handler prints the message and aborts"
     written.append(buffer, static_cast<std::size_t>(n));
   }
   close(pipe_fds[0]);
-  int status = 0;
-  REQUIRE(waitpid(child, &status, 0) == child);
   CHECK(WIFSIGNALED(status));
   CHECK(WTERMSIG(status) == SIGABRT);
   CHECK(
       written ==
       "unicycle_control: KinematicInvariantGains::k1 = -1.5 is invalid (must be finite and > 0)\n");
+}
+
+TEST_CASE("without exceptions a handler that returns is followed by an abort",
+          "[no-exceptions]") {
+  // The object being built has no valid state to go on with (run in a forked child).
+  const int status = status_of_child([] {
+    set_invalid_parameter_handler(&return_anyway);
+    const KinematicControllerd controller(negative_k1());
+  });
+  CHECK(WIFSIGNALED(status));
+  CHECK(WTERMSIG(status) == SIGABRT);
 }
