@@ -224,12 +224,17 @@ TEST_CASE("identify dynamics refuses a record it cannot fit and names the field"
     ExcitationRecordd r = good;
     r.time[7] = r.time[6];
     CHECK(field_of(r) == "ExcitationRecord::time");
-    // the message names the sample and the one before it, whose time it must exceed
-    std::ostringstream before;
+    r.time[7] = r.time[6] - 0.004;  // going back: its own time and the one before it differ
+    // the message names the sample, its time, and the time of the one before it to exceed
+    std::ostringstream own, before;
+    own.precision(17);
     before.precision(17);
+    own << r.time[7];
     before << r.time[6];
-    CHECK_THROWS_WITH(identify_dynamics(r), Catch::Contains("must be > the sample before it, " +
-                                                            before.str() + " (sample 7)"));
+    CHECK_THROWS_WITH(identify_dynamics(r),
+                      Catch::Contains("ExcitationRecord::time = " + own.str() +
+                                      " is invalid (must be > the sample before it, " +
+                                      before.str() + " (sample 7))"));
   }
   {
     ExcitationRecordd r = good;  // no force: the linear channel is not excited
@@ -245,45 +250,85 @@ TEST_CASE("identify dynamics refuses a record it cannot fit and names the field"
   CHECK(field_of(good) == "(accepted)");
 }
 
-TEST_CASE("identify dynamics fits the fewest samples there can be, every interval counted") {
-  // Four samples, three intervals, each channel's speeds made to satisfy the fitted model
-  // Δv = a F Δt − b v̄ Δt − e sgn(v̄) Δt exactly (v̄ the interval's mean speed): three equations
-  // in a, b, e, so m = 1 / a, d = b / a, c = e / a come back to rounding, and only if every
-  // interval is used.
-  const double m = 7.5, d = 0.9, c = 1.25, inertia = 0.6, d_w = 0.35, c_w = 0.2;
-  ExcitationRecordd r;
-  r.time = Eigen::Vector4d(0, 0.1, 0.25, 0.3);
-  r.force = Eigen::Vector4d(12, 3, 8, 0);  // moving forwards and turning left throughout
-  r.torque = Eigen::Vector4d(2, 0.5, 3, 0);
-  r.speed.resize(4);
-  r.turn_rate.resize(4);
-  r.speed[0] = 0.5;
-  r.turn_rate[0] = 0.8;
-  const auto next = [](double x, double u, double mass, double drag, double coulomb, double dt,
-                       double sign) {
+namespace {
+
+// The fitted model's own values, all different from each other.
+struct FitModel {
+  double m = 7.5, d = 0.9, c = 1.25, inertia = 0.6, d_w = 0.35, c_w = 0.2;
+};
+
+// One step of the model identify_dynamics() fits, Δv = a F Δt − b v̄ Δt − e sgn(v̄) Δt (v̄ the
+// interval's mean speed), solved for the next speed: exactly what it fits, so the fit comes back
+// to rounding. At rest with no input the robot stays at rest (v̄ = 0, no friction).
+double model_step(double x, double u, double mass, double drag, double coulomb, double dt) {
+  const auto next = [&](double sign) {
     // x' (1 + b dt / 2) = x (1 − b dt / 2) + (u − coulomb sgn) dt / mass, b = drag / mass
     const double b = drag / mass;
     return (x * (1 - b * dt / 2) + (u - coulomb * sign) * dt / mass) / (1 + b * dt / 2);
   };
-  for (int k = 0; k < 3; ++k) {
-    const double dt = r.time[k + 1] - r.time[k];
-    // the sign of the mean speed, checked below to be the one assumed
-    const double v = next(r.speed[k], r.force[k], m, d, c, dt, 1.0);
-    const double sv = r.speed[k] + v > 0 ? 1.0 : -1.0;
-    r.speed[k + 1] = next(r.speed[k], r.force[k], m, d, c, dt, sv);
-    REQUIRE((r.speed[k] + r.speed[k + 1] > 0 ? 1.0 : -1.0) == sv);
-    const double w = next(r.turn_rate[k], r.torque[k], inertia, d_w, c_w, dt, 1.0);
-    const double sw = r.turn_rate[k] + w > 0 ? 1.0 : -1.0;
-    r.turn_rate[k + 1] = next(r.turn_rate[k], r.torque[k], inertia, d_w, c_w, dt, sw);
-    REQUIRE((r.turn_rate[k] + r.turn_rate[k + 1] > 0 ? 1.0 : -1.0) == sw);
+  if (x == 0 && u == 0) return 0;
+  const double sign = x + next(1.0) > 0 ? 1.0 : -1.0;
+  const double after = next(sign);
+  REQUIRE((x + after > 0 ? 1.0 : -1.0) == sign);  // the sign of the mean speed assumed
+  return after;
+}
+
+// A record of the model from v0, ω0 under the inputs held over each interval.
+ExcitationRecordd model_record(const FitModel& p, const Eigen::VectorXd& time,
+                               const Eigen::VectorXd& force, const Eigen::VectorXd& torque,
+                               double v0, double w0) {
+  ExcitationRecordd r;
+  r.time = time;
+  r.force = force;
+  r.torque = torque;
+  r.speed.resize(time.size());
+  r.turn_rate.resize(time.size());
+  r.speed[0] = v0;
+  r.turn_rate[0] = w0;
+  for (Eigen::Index k = 0; k + 1 < time.size(); ++k) {
+    const double dt = time[k + 1] - time[k];
+    r.speed[k + 1] = model_step(r.speed[k], force[k], p.m, p.d, p.c, dt);
+    r.turn_rate[k + 1] = model_step(r.turn_rate[k], torque[k], p.inertia, p.d_w, p.c_w, dt);
   }
-  const DynamicsFitd fit = identify_dynamics(r);
-  CHECK(fit.linear.inertia == Approx(m).epsilon(1e-9));
-  CHECK(fit.linear.drag == Approx(d).epsilon(1e-9));
-  CHECK(fit.linear.coulomb == Approx(c).epsilon(1e-9));
-  CHECK(fit.angular.inertia == Approx(inertia).epsilon(1e-9));
-  CHECK(fit.angular.drag == Approx(d_w).epsilon(1e-9));
-  CHECK(fit.angular.coulomb == Approx(c_w).epsilon(1e-9));
+  return r;
+}
+
+void require_fits(const DynamicsFitd& fit, const FitModel& p) {
+  CHECK(fit.linear.inertia == Approx(p.m).epsilon(1e-9));
+  CHECK(fit.linear.drag == Approx(p.d).epsilon(1e-9));
+  CHECK(fit.linear.coulomb == Approx(p.c).epsilon(1e-9));
+  CHECK(fit.angular.inertia == Approx(p.inertia).epsilon(1e-9));
+  CHECK(fit.angular.drag == Approx(p.d_w).epsilon(1e-9));
+  CHECK(fit.angular.coulomb == Approx(p.c_w).epsilon(1e-9));
+}
+
+}  // namespace
+
+TEST_CASE("identify dynamics fits the fewest samples there can be, every interval counted") {
+  // Four samples, three intervals: three equations in a, b, e for each channel, so m = 1 / a,
+  // d = b / a, c = e / a come back to rounding, and only if every interval is used. Moving
+  // forwards and turning left throughout.
+  const FitModel p;
+  require_fits(identify_dynamics(model_record(p, Eigen::Vector4d(0, 0.1, 0.25, 0.3),
+                                              Eigen::Vector4d(12, 3, 8, 0),
+                                              Eigen::Vector4d(2, 0.5, 3, 0), 0.5, 0.8)),
+               p);
+}
+
+TEST_CASE("identify dynamics counts an interval at rest as free of friction") {
+  // A record that starts at rest with no input, as most do: there v̄ = 0 and sgn(0) = 0, so the
+  // model says Δv = 0 whatever the friction; counting such an interval as moving either way
+  // would pull c towards 0 and the fit off the model.
+  const FitModel p;
+  Eigen::VectorXd time(6), force(6), torque(6);
+  time << 0, 0.05, 0.15, 0.25, 0.4, 0.45;
+  force << 0, 0, 12, 3, 8, 0;
+  torque << 0, 0, 2, 0.5, 3, 0;
+  const ExcitationRecordd r = model_record(p, time, force, torque, 0, 0);
+  REQUIRE(r.speed[2] == 0);  // two intervals at rest
+  REQUIRE(r.turn_rate[2] == 0);
+  REQUIRE(r.speed[3] > 0);
+  require_fits(identify_dynamics(r), p);
 }
 
 TEST_CASE("identify dynamics says a channel that never moves is not excited") {

@@ -73,6 +73,10 @@ TEST_CASE("goal latch with one update is the latest measurement within tolerance
   // The default window is the latest update alone: at the goal after a far one latches, where
   // a window of two would see their mean 2.5 m out.
   CHECK(latch.update(Posed(0, 0, 0)));
+  CHECK(latch.within());
+  latch.reset();  // forgets the latest state as well: nothing measured is within
+  CHECK_FALSE(latch.within());
+  CHECK_FALSE(latch.latched());
 }
 
 TEST_CASE("goal latch needs the latest and the window mean within", "[parts]") {

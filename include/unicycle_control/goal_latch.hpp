@@ -116,7 +116,8 @@ class GoalLatch {
     return latched_;
   }
 
-  /// @brief Forgets the window and the latch.
+  /// @brief Forgets the window, the latch and the latest state (within() is false until the
+  /// next update).
   void reset() noexcept {
     count_ = 0;
     next_ = 0;
