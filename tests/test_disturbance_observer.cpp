@@ -123,6 +123,9 @@ TEST_CASE("disturbance observer step is the measured disturbance low-passed at b
   PracticalDynamicParamsd off = p;
   off.disturbance_bandwidth = 0;
   CHECK(PracticalDynamicControllerd(off).observe(e, s, 0.02).wrench == e.wrench);
+  DisturbanceEstimated given = e;  // off keeps even an estimate the caller set beyond |F|, |N|
+  given.wrench = Wrenchd(4 * p.max_force, -3 * p.max_torque);
+  CHECK(PracticalDynamicControllerd(off).observe(given, s, 0.02).wrench == given.wrench);
   // Within |F| and |N| whatever it measures.
   DisturbanceEstimated huge = e;
   huge.command = Wrenchd(1e6, -1e6);
@@ -270,6 +273,32 @@ TEST_CASE("disturbance observer braking beyond the knee is the frictionless dist
   const DynamicStated slow(0, 0, 0, 0.1, 0);
   REQUIRE(0.1 < knee);
   CHECK(c.stopping_state(slow, friction)[0] < c.stopping_state(slow)[0]);
+  // No estimate is no friction: the frictionless distance.
+  CHECK(c.stopping_state(slow, Wrenchd::Zero()) == c.stopping_state(slow));
+  // The turn channel's knee is its own: N/I / b_w = 7.5 / 0.8 / 6 = 1.5625 rad/s.
+  const double turn_knee = p.max_torque / p.model.inertia / p.turn_bandwidth;
+  REQUIRE(turn_knee == Approx(1.5625).epsilon(1e-12));
+  const Wrenchd turn_friction(0.0, 0.3);  // opposes a positive ω
+  const DynamicStated spinning(0, 0, 0, 0, 2.0), turning(0, 0, 0, 0, 1.2);
+  CHECK(c.stopping_state(spinning, turn_friction) == c.stopping_state(spinning));
+  CHECK(c.stopping_state(turning, turn_friction)[2] < c.stopping_state(turning)[2]);
+}
+
+TEST_CASE("disturbance observer braking exactly at the knee is against the friction",
+          "[practical][observer]") {
+  // The rule: Coulomb where b |v| <= F/m, inclusive. Binary-exact values put v on the knee:
+  // F/m = 25 / 12.5 = 2 m/s^2, b_v = 8 /s, v = 0.25 m/s; closed form
+  // (|v| − c ln(1 + |v| / c)) / b with c = f / (m b).
+  PracticalDynamicParamsd p = distinct_params();
+  p.max_force = 25;
+  p.speed_bandwidth = 8;
+  const PracticalDynamicControllerd c(p);
+  const DynamicStated at_knee(0, 0, 0, 0.25, 0);
+  REQUIRE(p.speed_bandwidth * 0.25 == p.max_force / p.model.mass);
+  const double f = 1.5, cs = f / (p.model.mass * p.speed_bandwidth);
+  const double along = (0.25 - cs * std::log1p(0.25 / cs)) / p.speed_bandwidth;
+  CHECK(c.stopping_state(at_knee, Wrenchd(f, 0))[0] == Approx(along).epsilon(1e-12));
+  CHECK(along < c.stopping_state(at_knee)[0]);  // the frictionless 0.25 / 8
 }
 
 TEST_CASE("disturbance observer validation names the field", "[practical][observer]") {

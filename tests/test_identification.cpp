@@ -4,6 +4,7 @@
 // noise's √2 σ), zero drag; records that cannot be fitted refused with the field named.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <sstream>
 #include <string>
@@ -221,6 +222,35 @@ TEST_CASE("identify dynamics refuses a record it cannot fit and names the field"
     CHECK(field_of(r) == "ExcitationRecord::turn_rate");
   }
   {
+    ExcitationRecordd r = good;  // every field is checked, from its first sample
+    r.force[0] = std::nan("");
+    CHECK(field_of(r) == "ExcitationRecord::force");
+    CHECK_THROWS_WITH(identify_dynamics(r), Catch::Contains("must be finite (sample 0)"));
+  }
+  {
+    ExcitationRecordd r = good;
+    r.torque[9] = std::numeric_limits<double>::infinity();
+    CHECK(field_of(r) == "ExcitationRecord::torque");
+  }
+  {
+    ExcitationRecordd r = good;
+    r.force.conservativeResize(good.force.size() + 1);
+    r.force[good.force.size()] = 0;
+    CHECK(field_of(r) == "ExcitationRecord::force");
+  }
+  {
+    ExcitationRecordd r = good;  // refused as not finite, before its order is looked at
+    r.time[3] = std::nan("");
+    CHECK(field_of(r) == "ExcitationRecord::time");
+    CHECK_THROWS_WITH(identify_dynamics(r), Catch::Contains("must be finite (sample 3)"));
+  }
+  {
+    ExcitationRecordd r = good;  // the first interval is checked too
+    r.time[1] = r.time[0];
+    CHECK(field_of(r) == "ExcitationRecord::time");
+    CHECK_THROWS_WITH(identify_dynamics(r), Catch::Contains("(sample 1)"));
+  }
+  {
     ExcitationRecordd r = good;
     r.time[7] = r.time[6];
     CHECK(field_of(r) == "ExcitationRecord::time");
@@ -359,5 +389,63 @@ TEST_CASE("a fit not yet made reads zero in every field", "[identification]") {
     CHECK(c.drag == 0);
     CHECK(c.coulomb == 0);
     CHECK(c.residual == 0);
+  }
+}
+
+TEST_CASE("identify dynamics fits a heavy robot whose columns differ by orders of magnitude") {
+  // A 1500 kg base pushed with up to 3000 N: F Δt is about a thousand times v Δt and sgn(v) Δt.
+  // The columns are scaled to unit norm before the QR; without that the fit is lost in float
+  // and judged not excited in double.
+  FitModel p;
+  p.m = 1500;
+  p.d = 40;
+  p.c = 120;
+  p.inertia = 900;
+  p.d_w = 60;
+  p.c_w = 30;
+  const int n = 400;
+  Eigen::VectorXd time(n), force(n), torque(n);
+  std::mt19937 gen(5);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  for (int k = 0; k < n; ++k) {
+    time[k] = 0.02 * k;
+    force[k] = k % 40 == 0 ? 3000 * unit(gen) : force[k - 1];
+    torque[k] = k % 40 == 0 ? 1500 * unit(gen) : torque[k - 1];
+  }
+  const ExcitationRecordd r = model_record(p, time, force, torque, 0.5, 0.3);
+  require_fits(identify_dynamics(r), p);
+  ExcitationRecordf f;
+  f.time = r.time.cast<float>();
+  f.force = r.force.cast<float>();
+  f.torque = r.torque.cast<float>();
+  f.speed = r.speed.cast<float>();
+  f.turn_rate = r.turn_rate.cast<float>();
+  const DynamicsFitf fit = identify_dynamics(f);
+  CHECK(fit.linear.inertia == Approx(p.m).epsilon(1e-4).margin(0));
+  CHECK(fit.linear.drag == Approx(p.d).epsilon(1e-4).margin(0));
+  CHECK(fit.linear.coulomb == Approx(p.c).epsilon(1e-4).margin(0));
+  CHECK(fit.angular.inertia == Approx(p.inertia).epsilon(1e-4).margin(0));
+  CHECK(fit.angular.drag == Approx(p.d_w).epsilon(1e-4).margin(0));
+  CHECK(fit.angular.coulomb == Approx(p.c_w).epsilon(1e-4).margin(0));
+}
+
+TEST_CASE("identify dynamics refusing a negative inertia prints the one over inertia it found") {
+  // The model's record with ω negated: the ω and sgn(ω) columns change sign with the steps, so
+  // the fit is (−a, b, e): 1 / inertia = −1 / I, printed in the message.
+  const FitModel p;
+  ExcitationRecordd r =
+      model_record(p, Eigen::Vector4d(0, 0.1, 0.25, 0.3), Eigen::Vector4d(12, 3, 8, 0),
+                   Eigen::Vector4d(2, 0.5, 3, 0), 0.5, 0.8);
+  r.turn_rate = -r.turn_rate;
+  try {
+    identify_dynamics(r);
+    FAIL("a negative inertia was accepted");
+  } catch (const InvalidParameter& e) {
+    CHECK(e.field() == "ExcitationRecord::torque");
+    const std::string what = e.what();
+    const std::string key = "1 / inertia = ";
+    const auto at = what.find(key);
+    REQUIRE(at != std::string::npos);
+    CHECK(std::stod(what.substr(at + key.size())) == Approx(-1 / p.inertia).epsilon(1e-9));
   }
 }

@@ -59,6 +59,8 @@ TEST_CASE("goal tolerance bounds sideways in the goal frame with every bound inc
 
 TEST_CASE("goal latch with one update is the latest measurement within tolerance", "[parts]") {
   GoalLatch<Posed> latch;  // 1 cm, 1 degree, 1 update
+  CHECK_FALSE(latch.latched());  // nothing measured yet
+  CHECK_FALSE(latch.within());
   CHECK_FALSE(latch.update(Posed(0.011, 0, 0)));
   CHECK_FALSE(latch.within());
   CHECK(latch.update(Posed(0.006, -0.0079, 0.99 * kDegree)));
@@ -200,6 +202,9 @@ TEST_CASE("goal latch refuses a window outside 1 to 64 naming the loop field", "
 
 TEST_CASE("heading unwrapper adds wrapped changes so turns add up across pi", "[parts]") {
   HeadingUnwrapperd h;
+  CHECK(h.heading() == 0);  // as constructed: started at 0 from a measurement of 0
+  HeadingUnwrapperd fresh;
+  CHECK(fresh.update(-0.5) == -0.5);
   CHECK(h.start(0.5, 0.5 + 2 * kPi) == 0.5);  // the start is what the caller chose
   // Measurements wrapped into (-pi, pi] while the robot turns left 1.5 turns in steps of 0.3.
   double truth = 0.5;

@@ -520,6 +520,12 @@ TEST_CASE("practical tuner output meets the sufficient conditions and the limits
   brake.braking_fraction = 1.5;
   CHECK_THROWS_WITH(PracticalDynamicControllerd(brake),
                     Catch::Contains("PracticalDynamicParams::braking_fraction = 1.5"));
+  PracticalDynamicParamsd open;
+  open.outward_fraction = 1;  // the same rule: up to all of the bound, allowed
+  CHECK_NOTHROW(PracticalDynamicControllerd(open));
+  open.outward_fraction = 1.5;
+  CHECK_THROWS_WITH(PracticalDynamicControllerd(open),
+                    Catch::Contains("PracticalDynamicParams::outward_fraction = 1.5"));
 }
 
 TEST_CASE("practical tuner raises k1 to the robot min rate within the sampling bound",

@@ -12,7 +12,8 @@ namespace unicycle_control {
 /// wrapped into (−π, π] and added, so the result is the start value plus the turns made.
 ///
 /// Measurements θ and θ + 2πk are the same heading; only changes of less than π per update are
-/// followed (at 2 rad/s, an update period under 1.5 s).
+/// followed (at 2 rad/s, an update period under 1.5 s). As constructed it is started at 0 with 0
+/// as the last measurement.
 template <typename Scalar>
 class HeadingUnwrapper {
  public:
