@@ -231,12 +231,14 @@ TEST_CASE("identify dynamics refuses a record it cannot fit and names the field"
     ExcitationRecordd r = good;
     r.torque[9] = std::numeric_limits<double>::infinity();
     CHECK(field_of(r) == "ExcitationRecord::torque");
+    CHECK_THROWS_WITH(identify_dynamics(r), Catch::Contains("must be finite (sample 9)"));
   }
   {
     ExcitationRecordd r = good;
     r.force.conservativeResize(good.force.size() + 1);
     r.force[good.force.size()] = 0;
     CHECK(field_of(r) == "ExcitationRecord::force");
+    CHECK_THROWS_WITH(identify_dynamics(r), Catch::Contains("must have as many samples as time"));
   }
   {
     ExcitationRecordd r = good;  // refused as not finite, before its order is looked at

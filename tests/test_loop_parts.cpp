@@ -37,13 +37,13 @@ TEST_CASE("goal tolerance bounds sideways in the goal frame with every bound inc
   tol.speed = 0.0625;
   tol.turn_rate = 0.03125;
   // Along the goal's heading the position bound alone applies; sideways the lateral one too.
-  CHECK(tol.contains(Posed(0.375, 0.125, 0)));     // |y| = lateral, |x| well above it
+  CHECK(tol.contains(Posed(0.375, 0.125, 0)));  // |y| = lateral, |x| well above it
   CHECK(tol.contains(Posed(-0.375, -0.125, 0)));
   CHECK_FALSE(tol.contains(Posed(0.375, 0.1875, 0)));  // inside the position bound, not sideways
   CHECK_FALSE(tol.contains(Posed(0.0625, -0.1875, 0)));
-  CHECK(tol.contains(Posed(0.5, 0, 0)));           // the position bound, met exactly
+  CHECK(tol.contains(Posed(0.5, 0, 0)));  // the position bound, met exactly
   CHECK_FALSE(tol.contains(Posed(0.5, 0.0078125, 0)));
-  CHECK(tol.contains(Posed(0, 0, -0.25)));         // the heading bound, met exactly
+  CHECK(tol.contains(Posed(0, 0, -0.25)));  // the heading bound, met exactly
   CHECK_FALSE(tol.contains(Posed(0, 0, 0.2578125)));
   CHECK(tol.contains(Posed(0, 0, 2 * kPi - 0.125)));  // wrapped first: -0.125 rad
   DynamicStated at;
@@ -58,7 +58,7 @@ TEST_CASE("goal tolerance bounds sideways in the goal frame with every bound inc
 }
 
 TEST_CASE("goal latch with one update is the latest measurement within tolerance", "[parts]") {
-  GoalLatch<Posed> latch;  // 1 cm, 1 degree, 1 update
+  GoalLatch<Posed> latch;        // 1 cm, 1 degree, 1 update
   CHECK_FALSE(latch.latched());  // nothing measured yet
   CHECK_FALSE(latch.within());
   CHECK_FALSE(latch.update(Posed(0.011, 0, 0)));

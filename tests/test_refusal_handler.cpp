@@ -33,7 +33,7 @@ template <typename Body>
 int status_of_child(Body body) {
   const pid_t child = fork();
   REQUIRE(child >= 0);
-  if (child == 0) {  // never returns to Catch2: _exit(0) says body came back
+  if (child == 0) {                 // never returns to Catch2: _exit(0) says body came back
     std::signal(SIGABRT, SIG_DFL);  // not Catch2's handler, which would report a failure too
     body();
     _exit(0);
@@ -93,8 +93,7 @@ TEST_CASE("without exceptions the default handler prints the message and aborts"
       "unicycle_control: KinematicInvariantGains::k1 = -1.5 is invalid (must be finite and > 0)\n");
 }
 
-TEST_CASE("without exceptions a handler that returns is followed by an abort",
-          "[no-exceptions]") {
+TEST_CASE("without exceptions a handler that returns is followed by an abort", "[no-exceptions]") {
   // The object being built has no valid state to go on with (run in a forked child).
   const int status = status_of_child([] {
     set_invalid_parameter_handler(&return_anyway);
