@@ -58,10 +58,15 @@ TEST_CASE("floored law closed loop is the derived one with the push inside the f
                             std::pow(r * r + g.noise_floor * g.noise_floor, 2);
     CHECK(eta2_dot <= 1e-15);
   }
-  // On D∞ the push leaves it along (1, sgn x3) / √2 at speed k1 |x3| / η_f.
-  const IntegratorInputd on = FlooredInvariantLawd::evaluate(g, IntegratorStated(0, 0, -0.2));
-  CHECK(on[0] == Approx(g.k1 * 0.2 / g.floor_eta / std::sqrt(2.0)).epsilon(1e-12));
-  CHECK(on[1] == Approx(-g.k1 * 0.2 / g.floor_eta / std::sqrt(2.0)).epsilon(1e-12));
+  // On D∞ the push leaves it along (1, sgn x3) / √2 at speed k1 |x3| / η_f, for |x3| on both
+  // sides of 1 and either sign.
+  for (const double x3 : {-0.2, 0.2, 0.9, -3.0, 3.0}) {
+    const IntegratorInputd on = FlooredInvariantLawd::evaluate(g, IntegratorStated(0, 0, x3));
+    INFO("x3 " << x3 << " u " << on.transpose());
+    const double speed = g.k1 * std::abs(x3) / g.floor_eta;
+    CHECK(on[0] == Approx(speed / std::sqrt(2.0)).epsilon(1e-12));
+    CHECK(on[1] == Approx(std::copysign(speed, x3) / std::sqrt(2.0)).epsilon(1e-12));
+  }
   // r² = DBL_MIN exactly is off D∞ (the push along x̂ = (1, 0)); below it, on D∞.
   g.noise_floor = 0.07;
   const IntegratorStated edge(std::ldexp(1.0, -511), 0, 0.3);
@@ -161,6 +166,57 @@ TEST_CASE("floored law driving first keeps the derived loop and holds the headin
   CHECK(FlooredInvariantLawd::evaluate(g, x) == KinematicInvariantLawd::evaluate({g.k1, g.k2}, x));
   g.drive_first = true;
   CHECK(FlooredInvariantLawd::evaluate(g, x) != KinematicInvariantLawd::evaluate({g.k1, g.k2}, x));
+}
+
+TEST_CASE("floored law drives first only where its test holds strictly and past the threshold",
+          "[practical][rest]") {
+  // k1 = 1, k2 = 2, r_f = 0.5 at x = (0, 0.5, 1): k1 (x1² + r_f²) = (k2 − k1) x2² = 0.25 exactly.
+  // The robot is at (0.5, 0.5) heading along +x, the nearer line through the goal a turn of π/4
+  // away (past the 0.25 rad threshold), so driving first would turn on the spot here.
+  FlooredInvariantGainsd g;
+  g.k1 = 1;
+  g.k2 = 2;
+  g.noise_floor = 0.5;
+  REQUIRE(g.drive_first);
+  const auto turns_on_spot = [&g](const IntegratorStated& x, const IntegratorInputd& u) {
+    const double z3 = (x[0] * x[1] - x[2]) / 2;
+    return u[0] != 0 && std::abs(u[1] + z3 * u[0]) <= 1e-12 * std::abs(u[0]) &&
+           std::abs(u[0]) == Approx(g.k2 * kPi / 4).epsilon(1e-6);
+  };
+  const IntegratorStated at(0, 0.5, 1);
+  REQUIRE(g.k1 * (at[0] * at[0] + 0.25) == (g.k2 - g.k1) * at[1] * at[1]);
+  REQUIRE(turn_to_goal_line(at, g.line_eta) == Approx(kPi / 4).epsilon(1e-12));
+  FlooredInvariantGainsd plain = g;
+  plain.drive_first = false;
+  // At equality: not driving first, so law (6) floored with k2 as given.
+  CHECK(FlooredInvariantLawd::evaluate(g, at) == FlooredInvariantLawd::evaluate(plain, at));
+  // Just inside: the turn on the spot, v = 0 and ω = k2 π/4.
+  const IntegratorStated inside(0, 0.5 + 1e-9, 1);
+  CHECK(turns_on_spot(inside, FlooredInvariantLawd::evaluate(g, inside)));
+  // The turn threshold is strict too: at |Δ| equal to it the robot drives (with the lowered k2,
+  // as a threshold no turn can pass gives), just above |Δ| it turns.
+  const IntegratorStated x(0, 0.6, 1.2);  // robot at (0.6, 0.6): Δ = π/4 again
+  REQUIRE(g.k1 * (x[0] * x[0] + 0.25) < (g.k2 - g.k1) * x[1] * x[1]);
+  const double delta = turn_to_goal_line(x, g.line_eta);
+  REQUIRE(delta == Approx(kPi / 4).epsilon(1e-12));
+  FlooredInvariantGainsd never = g;
+  never.turn_threshold = 4;  // beyond π/2: no turn passes it
+  g.turn_threshold = std::abs(delta);
+  const IntegratorInputd driven = FlooredInvariantLawd::evaluate(g, x);
+  CHECK(driven == FlooredInvariantLawd::evaluate(never, x));
+  CHECK_FALSE(turns_on_spot(x, driven));
+  g.turn_threshold = std::nextafter(std::abs(delta), 0.0);
+  CHECK(turns_on_spot(x, FlooredInvariantLawd::evaluate(g, x)));
+  // The goal abeam, |Δ| = π/2 exactly: both lines a quarter turn away, and the robot turns.
+  // x = (0, 1e-20, 2) is the robot at (1e-20, 1) heading along +x; with no floor the test holds
+  // (0 < x2²), and atan2 rounds the bearing to −π/2 exactly.
+  g.turn_threshold = 0.25;
+  g.noise_floor = 0;
+  const IntegratorStated abeam(0, 1e-20, 2);
+  REQUIRE(std::abs(turn_to_goal_line(abeam, g.line_eta)) == static_cast<double>(EIGEN_PI / 2));
+  const IntegratorInputd quarter = FlooredInvariantLawd::evaluate(g, abeam);
+  CHECK(std::abs(quarter[0]) == Approx(g.k2 * kPi / 2).epsilon(1e-12));
+  CHECK(std::abs(quarter[1] + (abeam[0] * abeam[1] - abeam[2]) / 2 * quarter[0]) <= 1e-12);
 }
 
 TEST_CASE("practical controllers command motion at every grid state but the goal",
