@@ -23,6 +23,17 @@ struct Plant {
   double linear_coulomb = 0, angular_coulomb = 0;  // [N], [N m]
 };
 
+// The record rounded to float, field by field.
+ExcitationRecordf to_float(const ExcitationRecordd& r) {
+  ExcitationRecordf f;
+  f.time = r.time.cast<float>();
+  f.force = r.force.cast<float>();
+  f.torque = r.torque.cast<float>();
+  f.speed = r.speed.cast<float>();
+  f.turn_rate = r.turn_rate.cast<float>();
+  return f;
+}
+
 // One channel's exact step: inertia · ẋ = u − drag · x over dt with u held.
 double exact_step(double x, double u, double inertia, double drag, double dt) {
   if (drag == 0) return x + u * dt / inertia;
@@ -187,12 +198,7 @@ TEST_CASE("identify dynamics in float") {
   RecordOptions o;
   o.samples = 800;
   const ExcitationRecordd r = record(Plant{}, o);
-  ExcitationRecordf f;
-  f.time = r.time.cast<float>();
-  f.force = r.force.cast<float>();
-  f.torque = r.torque.cast<float>();
-  f.speed = r.speed.cast<float>();
-  f.turn_rate = r.turn_rate.cast<float>();
+  const ExcitationRecordf f = to_float(r);
   const DynamicsFitf fit = identify_dynamics(f);
   CHECK(fit.linear.inertia == Approx(14.0).epsilon(1e-2).margin(0));
   CHECK(fit.angular.inertia == Approx(0.79).epsilon(1e-2).margin(0));
@@ -416,12 +422,7 @@ TEST_CASE("identify dynamics fits a heavy robot whose columns differ by orders o
   }
   const ExcitationRecordd r = model_record(p, time, force, torque, 0.5, 0.3);
   require_fits(identify_dynamics(r), p);
-  ExcitationRecordf f;
-  f.time = r.time.cast<float>();
-  f.force = r.force.cast<float>();
-  f.torque = r.torque.cast<float>();
-  f.speed = r.speed.cast<float>();
-  f.turn_rate = r.turn_rate.cast<float>();
+  const ExcitationRecordf f = to_float(r);
   const DynamicsFitf fit = identify_dynamics(f);
   CHECK(fit.linear.inertia == Approx(p.m).epsilon(1e-4).margin(0));
   CHECK(fit.linear.drag == Approx(p.d).epsilon(1e-4).margin(0));
