@@ -238,7 +238,8 @@ TEST_CASE("safety monitor measures from the goal frame and trips for good", "[pa
   CHECK(m.check(0.0, 3.01, 0.0));
   CHECK(m.check(0.0, 0.0, 0.0));  // latched
   CHECK(m.tripped());
-  CHECK_FALSE(m.start(6, 8, 1.0));  // 10 m: the scale is 10 m
+  CHECK_FALSE(m.start(0, 20, 0.0));  // a start is within its own bounds however far it is
+  CHECK_FALSE(m.start(6, 8, 1.0));   // 10 m: the scale is 10 m
   CHECK_FALSE(m.check(29.9, 0, 1.0));
   CHECK_FALSE(m.check(0, 0, 1.0 + 4 * kPi - 0.01));
   CHECK(m.check(0, 0, 1.0 - 4 * kPi - 0.01));
@@ -264,6 +265,7 @@ TEST_CASE("safety brake passes a pose command and scales a channel by its respon
   CHECK(brake.apply(s, Wrenchd(-4, 4)) == Wrenchd(0, 2));
   brake.reset();
   CHECK(brake.apply(s, Wrenchd(-4, 4)) == Wrenchd(-4, 4));
+  CHECK(brake.apply(s, Wrenchd(-4, 4)) == Wrenchd(-4, 4));  // the same speeds: none grew
   // After reset() no response has been seen: a first speed that grew with its sign since the
   // last apply() before it leaves the gain whole.
   brake.reset();
@@ -277,6 +279,7 @@ TEST_CASE("safety brake passes a pose command and scales a channel by its respon
     DynamicStated r;
     r << 0, 0, 0, 0.0, 0.0;
     CHECK(rest.apply(r, Wrenchd(sign * 2, -sign * 2)) == Wrenchd(sign * 2, -sign * 2));
+    CHECK(rest.apply(r, Wrenchd(sign * 2, -sign * 2)) == Wrenchd(sign * 2, -sign * 2));  // still
     r << 0, 0, 0, sign * 0.1, -sign * 0.1;
     CHECK(rest.apply(r, Wrenchd(sign * 2, -sign * 2)) == Wrenchd(sign * 1, -sign * 1));
     r << 0, 0, 0, sign * 0.2, -sign * 0.2;

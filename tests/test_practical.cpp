@@ -490,6 +490,17 @@ TEST_CASE("practical tuner output meets the sufficient conditions and the limits
                     Catch::Contains("DynamicRobot::max_force = 1") && Catch::Contains("m = 10"));
   weak.max_force = 2;  // F/m = 0.2: inclusive
   CHECK_NOTHROW(tune_practical(weak));
+  // Both ends of both accelerations are in the range, and the torque's bound is on N/I, not N.
+  weak.max_force = TunerRange::kMaxAcceleration * weak.model.mass;
+  CHECK_NOTHROW(tune_practical(weak));
+  REQUIRE(weak.model.inertia == 15);
+  weak.max_torque = TunerRange::kMinAcceleration * weak.model.inertia;
+  CHECK_NOTHROW(tune_practical(weak));
+  weak.max_torque = TunerRange::kMaxAcceleration * weak.model.inertia;
+  CHECK_NOTHROW(tune_practical(weak));
+  weak.max_torque = 2;  // N/I = 0.13 with N above 0.2 N m
+  CHECK_THROWS_WITH(tune_practical(weak),
+                    Catch::Contains("DynamicRobot::max_torque = 2") && Catch::Contains("I = 15"));
   weak.max_torque = 151;  // N/I > 10
   CHECK_THROWS_WITH(tune_practical(weak),
                     Catch::Contains("DynamicRobot::max_torque = 151") && Catch::Contains("I = 15"));

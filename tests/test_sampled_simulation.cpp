@@ -226,3 +226,22 @@ TEST_CASE("run sampled counts updates and substeps only up to 9e15", "[sampled]"
                                 detail::IdealActuator{}, none),
                     Catch::Contains("SampledSimulationOptions::control_period"));
 }
+
+TEST_CASE("run sampled refuses invalid options itself", "[sampled]") {
+  // Called directly, not through simulate_sampled(): a physics step longer than the period
+  // would otherwise run one step per period, and a negative duration no update at all.
+  const KinematicModeld model;
+  ControlLoop<KinematicControllerd> loop;
+  const auto none = [](const auto&) {};
+  SampledSimulationOptionsd long_step;
+  long_step.physics_dt = 2 * long_step.control_period;
+  CHECK_THROWS_WITH(run_sampled(model, loop, Posed(1, 1, 0), long_step,
+                                detail::PerfectMeasurement{}, detail::IdealActuator{}, none),
+                    Catch::Contains("SampledSimulationOptions::physics_dt") &&
+                        Catch::Contains("must not exceed control_period"));
+  SampledSimulationOptionsd backwards;
+  backwards.duration = -1;
+  CHECK_THROWS_WITH(run_sampled(model, loop, Posed(1, 1, 0), backwards,
+                                detail::PerfectMeasurement{}, detail::IdealActuator{}, none),
+                    Catch::Contains("SampledSimulationOptions::duration = -1"));
+}
