@@ -117,6 +117,25 @@ TEST_CASE("the floating-point flag check sees a division by zero and an overflow
   CHECK(!finite(Eigen::Vector2d(q, p)));
 }
 
+TEMPLATE_TEST_CASE("singularity measure is infinite without an overflow where x3 over r overflows",
+                   "[finite]", float, double) {
+  // Beyond the sweep's magnitudes: r² still normal but |x3| / r past the largest finite value.
+  // The quotient would be ±inf too, but raising FE_OVERFLOW; the measure tests before dividing.
+  using S = TestType;
+  const S max = std::numeric_limits<S>::max();
+  volatile S tiny_v = std::is_same_v<S, float> ? S(1e-15) : S(1e-150);  // r² normal
+  volatile S huge_v = max / S(4);
+  const S tiny = tiny_v, huge = huge_v;  // read at run time: nothing folded at compile time
+  std::feclearexcept(FE_ALL_EXCEPT);
+  const S up = singularity_measure(Eigen::Matrix<S, 3, 1>(tiny, S(0), huge));
+  const S down = singularity_measure(Eigen::Matrix<S, 3, 1>(S(0), -tiny, -huge));
+  const int raised = std::fetestexcept(kTraps);
+  CHECK(up == std::numeric_limits<S>::infinity());
+  CHECK(down == -std::numeric_limits<S>::infinity());
+  CHECK((raised & FE_OVERFLOW) == 0);
+  CHECK(raised == 0);
+}
+
 TEMPLATE_TEST_CASE("laws are finite for a million states each", "[finite]", float, double) {
   using S = TestType;
   const KinematicInvariantLaw<S> kin_inv;

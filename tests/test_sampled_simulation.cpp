@@ -81,6 +81,28 @@ TEST_CASE("simulate sampled feeds the loop what measure returns", "[sampled]") {
   }
 }
 
+TEST_CASE("simulate sampled gives the actuator each update's time and state", "[sampled]") {
+  // The model gets what actuate(t, state, command) returns, at the update's t and the true state.
+  ControlLoop<KinematicControllerd> loop;
+  const Posed start(2.0, -1.0, 0.3);
+  int calls = 0;
+  std::vector<Posed> seen;
+  const auto records = simulate_sampled(KinematicModeld{}, loop, start, {0.1, 0.01, 1.0},
+                                        detail::PerfectMeasurement{},
+                                        [&](double t, const Posed& s, const Velocityd& command) {
+                                          CHECK(t == Approx(0.1 * calls).margin(1e-12));
+                                          seen.push_back(s);
+                                          ++calls;
+                                          return Velocityd(command / 2);
+                                        });
+  CHECK(calls == 10);
+  REQUIRE(records.size() == 10);
+  for (std::size_t k = 0; k < records.size(); ++k) {
+    CHECK(records[k].applied == records[k].command / 2);
+    CHECK(seen[k] == records[k].state);
+  }
+}
+
 TEST_CASE("simulate sampled holds each command over its period along the exact arc", "[sampled]") {
   // Between updates the kinematic robot drives a constant (v, omega): the arc
   // x = x0 + v/w (sin(th0 + w T) - sin th0), y = y0 - v/w (cos(th0 + w T) - cos th0).
