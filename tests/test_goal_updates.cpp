@@ -350,6 +350,13 @@ TEST_CASE("static pose filter restarts on a jump and ignores bad measurements", 
   CHECK(filter.update(Posed(0.078, 0, 0), 0.01, 0.01) == StaticPoseFilterd::Result::kRestarted);
   CHECK(filter.estimate() == Posed(0.078, 0, 0));
   CHECK(filter.position_sigma() == Approx(0.01).epsilon(1e-14));
+  CHECK(filter.heading_sigma() == Approx(0.01).epsilon(1e-14));  // as new: the measurement's
+  // A restart with sigmas that differ takes each channel's own, as a first measurement does.
+  StaticPoseFilterd uneven(params);
+  uneven.update(Posed(0, 0, 0), 0.01, 0.03);
+  REQUIRE(uneven.update(Posed(0.5, 0, 0), 0.02, 0.05) == StaticPoseFilterd::Result::kRestarted);
+  CHECK(uneven.position_sigma() == Approx(0.02).epsilon(1e-14));
+  CHECK(uneven.heading_sigma() == Approx(0.05).epsilon(1e-14));
   CHECK(filter.update(Posed(0.078, 0.05, 0), 0.01, 0.01) == StaticPoseFilterd::Result::kFused);
   CHECK(filter.update(Posed(0.078, 0.02, 0.2), 0.01, 0.01) ==
         StaticPoseFilterd::Result::kRestarted);  // heading
