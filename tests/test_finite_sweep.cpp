@@ -136,6 +136,23 @@ TEMPLATE_TEST_CASE("singularity measure is infinite without an overflow where x3
   CHECK(raised == 0);
 }
 
+TEST_CASE("static pose filter refuses a vanishing sigma and reports none without dividing by 0",
+          "[finite]") {
+  // sigma = 1e-200 squares to 0: refused before 1 / sigma² is formed; before any measurement the
+  // estimate's sigma is +inf, returned, not computed as 1 / sqrt(0).
+  volatile double vanishing_v = 1e-200;
+  const double vanishing = vanishing_v;
+  std::feclearexcept(FE_ALL_EXCEPT);
+  StaticPoseFilterd filter;
+  const double none = filter.position_sigma() + filter.heading_sigma();
+  const auto result = filter.update(Posed(0, 0, 0), vanishing, 0.01);
+  const int raised = std::fetestexcept(kTraps);
+  CHECK(none == std::numeric_limits<double>::infinity());
+  CHECK(result == StaticPoseFilterd::Result::kRejected);
+  CHECK((raised & FE_DIVBYZERO) == 0);
+  CHECK(raised == 0);
+}
+
 TEMPLATE_TEST_CASE("laws are finite for a million states each", "[finite]", float, double) {
   using S = TestType;
   const KinematicInvariantLaw<S> kin_inv;

@@ -341,6 +341,34 @@ TEST_CASE("static pose filter judges each jump by its own channel's sigma", "[po
   CHECK(third.update(Posed(0, 0.009, 0), 0.001, 0.1) == StaticPoseFilterd::Result::kRestarted);
 }
 
+TEST_CASE("static pose filter takes any sigma whose inverse square is finite and no other",
+          "[pose-filter]") {
+  // The weight is 1 / sigma²: a sigma is refused exactly where that is not a finite positive
+  // number, wherever it is in magnitude, and the estimate's sigma is 1 / sqrt(weight).
+  const double just_in = std::sqrt(0.375 * std::numeric_limits<double>::min());  // 1/σ² = 1.2e308
+  const double subnormal = 1e-160;  // σ² = 1e-320 > 0, but 1 / σ² overflows
+  StaticPoseFilterd small;
+  REQUIRE(std::isfinite(1 / (just_in * just_in)));
+  REQUIRE_FALSE(std::isfinite(2 / (just_in * just_in)));  // within a factor 2 of overflowing
+  CHECK(small.update(Posed(0, 0, 0), just_in, 0.01) == StaticPoseFilterd::Result::kStarted);
+  CHECK(small.position_sigma() == Approx(just_in).epsilon(1e-14));
+  StaticPoseFilterd tiny;
+  REQUIRE(subnormal * subnormal > 0);
+  CHECK(tiny.update(Posed(0, 0, 0), subnormal, 0.01) == StaticPoseFilterd::Result::kRejected);
+  CHECK(tiny.update(Posed(0, 0, 0), 0.01, subnormal) == StaticPoseFilterd::Result::kRejected);
+  CHECK_FALSE(tiny.has_estimate());
+  // Sigmas above 1 (weights below 1) are as good as any: 2 m and 3 rad.
+  StaticPoseFilterd coarse;
+  CHECK(coarse.update(Posed(0, 0, 0), 2.0, 3.0) == StaticPoseFilterd::Result::kStarted);
+  CHECK(coarse.position_sigma() == Approx(2.0).epsilon(1e-14));
+  CHECK(coarse.heading_sigma() == Approx(3.0).epsilon(1e-14));
+  // The first measurement's heading is wrapped into (-pi, pi] like every later estimate.
+  StaticPoseFilterd turned;
+  turned.update(Posed(1, 2, 4.0), 0.01, 0.01);
+  CHECK(turned.estimate()[2] == Approx(4.0 - 2 * kPi).epsilon(1e-14));
+  CHECK(turned.estimate().head<2>() == Eigen::Vector2d(1, 2));
+}
+
 TEST_CASE("static pose filter restarts on a jump and ignores bad measurements", "[pose-filter]") {
   StaticPoseFilterParamsd params;
   params.restart_sigmas = 4;
