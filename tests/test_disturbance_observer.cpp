@@ -426,6 +426,17 @@ TEST_CASE("the loop with an observer keeps the law's hysteresis", "[practical][o
     REQUIRE(c.reference(near).law == Law::kInvariant);
     REQUIRE(c.reference(band).law == Law::kSingularity);
     REQUIRE(c.reference(band, Law::kInvariant).law == Law::kInvariant);
+    // Between h and η̄ (|η| = 3): the memoryless rule compares with η̄, not with h.
+    REQUIRE(p.kinematic.eta_bar == 4);
+    REQUIRE(p.kinematic.eta_hysteresis == 2);
+    CHECK(c.reference(state(3.0)).law == Law::kInvariant);
+    CHECK(c.reference(state(-3.0)).law == Law::kInvariant);
+    // After the invariant law the threshold is η̄ + h = 6: at |η| = 7 the singularity law, at
+    // 5.9 still the invariant one; after the singularity law it is η̄.
+    CHECK(c.reference(state(7.0), Law::kInvariant).law == Law::kSingularity);
+    CHECK(c.reference(state(5.9), Law::kInvariant).law == Law::kInvariant);
+    CHECK(c.reference(state(4.1), Law::kSingularity).law == Law::kSingularity);
+    CHECK(c.reference(state(3.9), Law::kSingularity).law == Law::kInvariant);
     ControlLoop<PracticalDynamicControllerd> loop(p);
     CHECK(loop.update(0, near).law == Law::kInvariant);
     CHECK(loop.update(0.01, band).law == Law::kInvariant);
