@@ -208,7 +208,7 @@ void bind_parameters(py::module_& m) {
   py::class_<SG> sg(m, "SafetyGuard", "Bounds past which a ControlLoop stops the robot.");
   def_fields(sg,
              field<SG>("max_distance_ratio", &SG::max_distance_ratio,
-                       "distance to the goal over max(start distance, 1 m) [-], > 0"),
+                       "distance to the goal over max(start distance, 1 m) [-], >= 1"),
              field<SG>("max_heading_change", &SG::max_heading_change,
                        "|theta - theta at the start| [rad], > 0, counted continuously"));
   using CLP = ControlLoopParamsd;

@@ -411,3 +411,28 @@ TEST_CASE("a safety monitor checked before any start counts from the goal with h
   SafetyMonitord back(guard);
   CHECK(back.check(0, 0, -1.01));
 }
+
+TEST_CASE("a safety distance ratio below 1 is refused by name and 1 keeps every start in bounds",
+          "[parts]") {
+  // Below 1 a start farther than the ratio in metres is out of bounds before it moves (the
+  // scale is max(start distance, 1 m)); at 1 every start is in, and any move away trips.
+  SafetyGuardd guard;
+  guard.max_distance_ratio = std::nextafter(1.0, 0.0);
+  try {
+    guard.validate();
+    FAIL("a ratio below 1 was accepted");
+  } catch (const InvalidParameter& e) {
+    CHECK(e.field() == "SafetyGuard::max_distance_ratio");
+    CHECK_THAT(e.what(), Catch::Contains("0.99999999999999989") && Catch::Contains(">= 1"));
+  }
+  CHECK_THROWS_AS(SafetyMonitord(guard), InvalidParameter);
+  guard.max_distance_ratio = 1;
+  REQUIRE_NOTHROW(guard.validate());
+  for (const double distance : {0.3, 1.0, 2.5, 40.0}) {
+    SafetyMonitord monitor(guard);
+    CHECK_FALSE(monitor.start(0.6 * distance, -0.8 * distance, 0.2));
+    CHECK_FALSE(monitor.check(0.6 * distance, -0.8 * distance, 0.2));
+    const double scale = distance > 1.0 ? distance : 1.0;
+    CHECK(monitor.check(0.6 * scale * 1.001, -0.8 * scale * 1.001, 0.2));
+  }
+}

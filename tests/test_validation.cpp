@@ -348,7 +348,9 @@ TEMPLATE_TEST_CASE("every parameter rejects non-finite zero and negative values"
     }
     // The boundary: 0 is rejected above; the smallest and the largest positive values are valid,
     // except where another field bounds this one (tested with the practical mode).
-    const std::set<std::string> below_another{"PracticalKinematicParams::eta_bar"};
+    const std::set<std::string> below_another{
+        "PracticalKinematicParams::eta_bar",
+        "SafetyGuard::max_distance_ratio"};  // >= 1 (the safety guard's own test)
     const std::set<std::string> above_another{
         "SampledSimulationOptions::physics_dt",      // ≤ control_period
         "EscapeGains::eta_exit",                     // < eta_bar

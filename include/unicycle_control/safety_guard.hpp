@@ -21,7 +21,8 @@ namespace unicycle_control {
 /// each channel's response (SafetyBrake), so the robot ends at rest or coasting.
 template <typename Scalar>
 struct SafetyGuard {
-  /// Distance to the goal, over max(distance at the start, 1 m) [-], > 0.
+  /// Distance to the goal, over max(distance at the start, 1 m) [-], >= 1 (below 1 a start
+  /// farther than the ratio in metres would be out of bounds before it moved).
   Scalar max_distance_ratio = Scalar(3);
   /// |θ − θ at the start| [rad], > 0, counted continuously (turns add up): 2 turns.
   Scalar max_heading_change = Scalar(4 * EIGEN_PI);
@@ -29,6 +30,11 @@ struct SafetyGuard {
   /// @throws InvalidParameter naming the first invalid field.
   void validate() const {
     detail::require_positive("SafetyGuard::max_distance_ratio", max_distance_ratio);
+    if (!(max_distance_ratio >= Scalar(1))) {
+      detail::reject("SafetyGuard::max_distance_ratio",
+                     detail::format_value(max_distance_ratio).c_str(),
+                     "must be >= 1: below it the start itself can be out of bounds");
+    }
     detail::require_positive("SafetyGuard::max_heading_change", max_heading_change);
   }
 };
